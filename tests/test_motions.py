@@ -131,3 +131,43 @@ def test_quadratic_damping_energy():
     e_quad = np.trapezoid(bq * np.abs(v) * v * v, t)
     e_lin = np.trapezoid(motions.linearised_quadratic_damping(a, w, bq) * v * v, t)
     assert e_lin == pytest.approx(e_quad, rel=1e-8)  # trapezoid on a smooth periodic integrand: spectral accuracy
+
+
+def _coefficients(added_mass, omega, stiffness):
+    """Heave-only dataset with a given A33(omega) (other dofs zero) and C33."""
+    n = len(RIGID_BODY_DOFS)
+    a = np.zeros((len(omega), n, n))
+    a[:, 2, 2] = added_mass
+    c = np.zeros((n, n))
+    c[2, 2] = stiffness
+    dims = ("influenced_dof", "radiating_dof")
+    return xr.Dataset({"added_mass": (("omega",) + dims, a), "hydrostatic_stiffness": (dims, c)},
+                      coords={"omega": omega, "influenced_dof": list(RIGID_BODY_DOFS),
+                              "radiating_dof": list(RIGID_BODY_DOFS)})
+
+
+def test_natural_frequency_closed_forms():
+    m, c = 2.0e3, 5.0e4
+    w = np.linspace(0.5, 10.0, 7)      # coarse grid: the root is found on the spline, not on the grid
+    constant = _coefficients(np.full(w.size, 500.0), w, c)
+    # constant added mass: omega_n = sqrt(C / (M + A)) exactly (the spline of a constant is exact)
+    assert motions.natural_frequency(constant, "Heave", inertia_matrix=m * np.eye(6)) == pytest.approx(
+        np.sqrt(c / (m + 500.0)), rel=1e-10)
+    # A(omega) = a0 + a1 omega (a cubic spline reproduces a line): C = omega^2 (M + a0 + a1 omega), root by hand
+    a0, a1 = 300.0, 80.0
+    linear = _coefficients(a0 + a1 * w, w, c)
+    wn = motions.natural_frequency(linear, "Heave", inertia_matrix=m * np.eye(6))
+    assert c - wn**2 * (m + a0 + a1 * wn) == pytest.approx(0.0, abs=1e-6 * c)
+
+
+def test_natural_frequency_refuses_what_it_cannot_find():
+    w = np.linspace(0.5, 2.0, 5)
+    ds = _coefficients(np.full(w.size, 500.0), w, 5.0e4)      # omega_n = 4.5 rad/s is outside the grid
+    with pytest.raises(ValueError, match="no natural frequency in omega"):
+        motions.natural_frequency(ds, "Heave", inertia_matrix=2.0e3 * np.eye(6))
+    with pytest.raises(ValueError, match="no positive restoring"):
+        motions.natural_frequency(ds, "Surge", inertia_matrix=np.eye(6))
+    with pytest.raises(ValueError, match="unknown dof"):
+        motions.natural_frequency(ds, "Bob", inertia_matrix=np.eye(6))
+    with pytest.raises(ValueError, match="at least 4"):
+        motions.natural_frequency(ds.isel(omega=slice(0, 3)), "Heave", inertia_matrix=np.eye(6))

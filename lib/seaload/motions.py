@@ -33,6 +33,7 @@ __all__ = [
     "transfer_reference_point",
     "critical_damping_fraction",
     "linearised_quadratic_damping",
+    "natural_frequency",
 ]
 
 
@@ -329,3 +330,61 @@ def linearised_quadratic_damping(amplitude, omega, quadratic_coefficient):
     if quadratic_coefficient < 0:
         raise ValueError("quadratic damping coefficient must be >= 0")
     return 8.0 / (3.0 * np.pi) * np.asarray(omega) * np.abs(amplitude) * quadratic_coefficient
+
+
+def natural_frequency(ds, dof, *, inertia_matrix, hydrostatic_stiffness=None):
+    """Undamped natural frequency of one dof: the lowest root of C - omega^2 (M + A(omega)) = 0, rad/s.
+
+    The uncoupled resonance of ``dof`` (its diagonal terms only), with the
+    frequency-dependent added mass interpolated by a cubic spline on the
+    dataset's ``omega`` grid; the root is found by Brent's method inside the
+    first grid interval where the sign changes.  This is the resonance
+    frequency the workbook compares between methods (paper A §3: eqs. 19 vs
+    full 3D), less sensitive to the damping than the peak of an RAO.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``added_mass`` on (omega, influenced_dof, radiating_dof), at least
+        four frequencies, and ``hydrostatic_stiffness`` unless given.
+    dof : str
+        ``"Heave"``, ``"Roll"`` or ``"Pitch"`` (any dof with restoring).
+    inertia_matrix, hydrostatic_stiffness : xarray.DataArray or ndarray
+        (dof x dof) M in kg, kg m^2 and C in N/m, N m/rad (default: the dataset's).
+
+    Returns
+    -------
+    float
+        rad/s.
+
+    Raises
+    ------
+    ValueError
+        Unknown dof, no positive restoring, or no root inside the grid.
+    """
+    from scipy.interpolate import CubicSpline
+    from scipy.optimize import brentq
+
+    dofs = _check_dofs(list(ds.radiating_dof.values))
+    i = dofs.index(_check_dofs([dof])[0])
+    if hydrostatic_stiffness is None:
+        hydrostatic_stiffness = ds.hydrostatic_stiffness
+    m = _as_matrix(inertia_matrix, dofs, "inertia_matrix").values[i, i]
+    c = _as_matrix(hydrostatic_stiffness, dofs, "hydrostatic_stiffness").values[i, i]
+    if c <= 0:
+        raise ValueError(f"no positive restoring in {dof}: no natural frequency")
+    a = ds.added_mass.sel(influenced_dof=dof, radiating_dof=dof).transpose("omega", ...)
+    w = a.omega.values
+    if w.size < 4:
+        raise ValueError(f"natural_frequency needs at least 4 frequencies, got {w.size}")
+    spline = CubicSpline(w, np.squeeze(a.values))
+
+    def residual(x):
+        return c - x**2 * (m + spline(x))
+
+    f = residual(w)
+    sign_change = np.nonzero(np.sign(f[:-1]) != np.sign(f[1:]))[0]
+    if sign_change.size == 0:
+        raise ValueError(f"{dof}: no natural frequency in omega = [{w[0]:g}, {w[-1]:g}] rad/s")
+    j = sign_change[0]
+    return float(brentq(residual, w[j], w[j + 1], xtol=1e-12))
