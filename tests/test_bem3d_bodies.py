@@ -1,11 +1,13 @@
 """Hull builders of seaload.bem3d: exact volumes and waterplanes, symmetries, mesh checks."""
 
+import warnings
+
 import numpy as np
 import pytest
 import capytaine as cpt
 
-from seaload.bem3d import (box_barge, triangular_deck, semi_submersible, swath, hemisphere,
-                           check_hull_mesh, make_body, panel_size_for, max_panel_size)
+from seaload.bem3d import (box_barge, clustered_box_barge, solve_body, triangular_deck, semi_submersible, swath, hemisphere,
+                           check_hull_mesh, make_body, panel_size_for, max_panel_size, ResolutionWarning)
 from seaload.waves import wavenumber
 
 #: Volumes from polyhedral meshes are exact sums; 1e-9 covers round-off only.
@@ -157,6 +159,60 @@ def test_box_barge_rejects_bad_dimensions():
         box_barge(20.0, 10.0, -2.0, panel_size=1.0)
     with pytest.raises(ValueError, match="bilge_radius"):
         box_barge(20.0, 10.0, 2.0, panel_size=1.0, bilge_radius=2.0)
+
+
+def test_clustered_box_barge_volume_waterplane_and_edge_clustering():
+    body = clustered_box_barge(2.4, 0.8, 0.025, panels=(24, 8, 2), lid=True)
+    assert _volume(body) == pytest.approx(2.4 * 0.8 * 0.025, rel=EXACT)
+    hull = body.mesh.merged()
+    assert hull.vertices[:, 2].min() == pytest.approx(-0.025, abs=1e-12)
+    assert hull.vertices[:, 2].max() == pytest.approx(0.0, abs=1e-12)
+    # cosine spacing: the bottom panel at the bilge is ~ (1 - cos(pi/8)) / 2 = 3.8 % of the beam, vs 12.5 % uniform
+    bottom = hull.faces_centers[:, 2] < -0.02
+    assert np.min(np.abs(np.abs(hull.faces_centers[bottom, 1]) - 0.4)) < 0.02 * 0.8
+    assert _lid_area(body) == pytest.approx(2.4 * 0.8, rel=EXACT)     # the lid covers the whole waterplane
+
+
+@pytest.mark.parametrize("panels", [(24, 8), (24, 0, 2), (24.5, 8, 2)])
+def test_clustered_box_barge_rejects_bad_panels(panels):
+    with pytest.raises(ValueError, match="panels"):
+        clustered_box_barge(2.4, 0.8, 0.1, panels=panels)
+    with pytest.raises(ValueError, match="exactly one"):
+        clustered_box_barge(2.4, 0.8, 0.1)
+    with pytest.raises(ValueError, match="panel_size"):
+        clustered_box_barge(2.4, 0.8, 0.1, panel_size=-0.1)
+
+
+def test_clustered_box_barge_panel_size_bounds_the_largest_edge():
+    for size in (0.2, 0.1, 0.05):
+        body = clustered_box_barge(3.0, 0.75, 0.0159, panel_size=size)
+        # middle panels of the cosine spacing: pi s / (2 n) <= size; the even rounding may halve them at most
+        assert 0.5 * size <= max_panel_size(body) <= size * (1 + 1e-9), (size, max_panel_size(body))
+
+
+def test_thin_lid_is_warned_about():
+    # paper A Fig. 4 barge (h = 0.0159 m) with 0.15 m lid panels: the polluted case of make_body's note
+    with pytest.warns(ResolutionWarning, match="lid=False"):
+        box_barge(3.0, 0.75, 0.0159, panel_size=0.15)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ResolutionWarning)
+        box_barge(3.0, 0.75, 0.0159, panel_size=0.15, lid=False)
+        box_barge(2.4, 0.8, 0.105, panel_size=0.1)          # A-F1: lid panels about one draft, no warning
+
+
+def test_clustered_box_barge_agrees_with_uniform_mesh():
+    # two independent meshes of the same 2.4 x 0.8 x 0.1 m barge (B/h = 8): heave and pitch added mass and
+    # damping at omega = 3 rad/s.  The uniform mesh converges at about first order (heave damping 1403 / 1408 /
+    # 1412 at 0.1 / 0.05 / 0.025 m, measured), so it is extrapolated from 0.1 and 0.05 m; that estimate is within
+    # 0.6 % of the 0.025 m values, and the clustered (24, 8, 2) values are within 0.5 % of (72, 24, 6).
+    # Measured gap up to 0.9 % (pitch added mass); 1.5 % is the sum of those two residual errors.
+    om = [3.0]
+    a = solve_body(clustered_box_barge(2.4, 0.8, 0.1, panels=(24, 8, 2), lid=True), om, [0.0])
+    coarse, fine = (solve_body(box_barge(2.4, 0.8, 0.1, panel_size=s), om, [0.0]) for s in (0.1, 0.05))
+    for var in ("added_mass", "radiation_damping"):
+        for dof in ("Heave", "Pitch"):
+            x, y1, y2 = (float(d[var].sel(influenced_dof=dof, radiating_dof=dof).squeeze()) for d in (a, coarse, fine))
+            assert x == pytest.approx(2 * y2 - y1, rel=0.015), (var, dof, x, y1, y2)
 
 
 # ---------------------------------------------------------------- check_hull_mesh

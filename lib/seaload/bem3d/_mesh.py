@@ -144,6 +144,12 @@ def max_edge_length(mesh):
     return float(edges.max())
 
 
+def cosine_nodes(a, b, n):
+    """n + 1 nodes from a to b with cosine spacing (panels clustered at both ends)."""
+    s = np.linspace(0.0, 1.0, n + 1)
+    return a + (b - a) * 0.5 * (1.0 - np.cos(np.pi * s))
+
+
 def open_box_mesh(length, beam, draft, nx, ny, nz, cosine=True):
     """Open box hull below z = 0 (bottom and four sides, no lid), for near-field drift and convergence studies.
 
@@ -163,8 +169,7 @@ def open_box_mesh(length, beam, draft, nx, ny, nz, cosine=True):
         Conforming quadrilaterals, normals out of the body.
     """
     def spacing(a, b, n):
-        s = np.linspace(0, 1, n + 1)
-        return a + (b - a) * (0.5 * (1 - np.cos(np.pi * s)) if cosine else s)
+        return cosine_nodes(a, b, n) if cosine else np.linspace(a, b, n + 1)
 
     xs, ys, zs = spacing(-length / 2, length / 2, nx), spacing(-beam / 2, beam / 2, ny), spacing(-draft, 0, nz)
     verts, faces = [], []

@@ -21,6 +21,7 @@ normals out of the body into the fluid.
 """
 
 import logging
+import math
 
 import numpy as np
 import capytaine as cpt
@@ -28,7 +29,7 @@ from scipy.spatial import cKDTree
 
 from ..constants import DEFAULTS
 from ..waves import wavenumber, check_omega, check_water_depth
-from ._mesh import MeshBuilder, grid_faces, n_panels, ring_nodes, max_edge_length
+from ._mesh import MeshBuilder, cosine_nodes, grid_faces, n_panels, open_box_mesh, ring_nodes, max_edge_length
 
 LOG = logging.getLogger(__name__)
 
@@ -38,11 +39,22 @@ __all__ = [
     "make_body",
     "hemisphere",
     "box_barge",
+    "clustered_box_barge",
     "triangular_deck",
     "semi_submersible",
     "swath",
     "max_panel_size",
 ]
+
+#: :func:`make_body` warns (ResolutionWarning) when the lid's panels are wider than this many drafts
+#: (measured: 2 is harmless on the paper A hulls, 3 already adds 5-10 % to the damping; see _check_lid_clearance).
+MAX_LID_PANEL_OVER_DRAFT = 2.0
+
+
+class ResolutionWarning(UserWarning):
+    """A mesh that does not resolve the problem: frequencies beyond it (wavelength < 5 panel edges), or an
+    irregular-frequency lid closer to the hull bottom than its panels are wide."""
+
 
 #: Tolerance (m) used to decide that a panel lies on the free surface or below the sea bed.
 Z_TOL = 1e-6
@@ -267,6 +279,8 @@ def make_body(mesh, *, lid=True, rotation_center=(0.0, 0.0, 0.0), water_depth=np
         if lid_mesh.nb_faces == 0:
             LOG.warning("no lid generated for %s (no interior waterplane?)", name)
             lid_mesh = None
+    if lid_mesh is not None:
+        _check_lid_clearance(hull, lid_mesh, name)
     body = cpt.FloatingBody(
         mesh=hull, lid_mesh=lid_mesh,
         dofs=cpt.rigid_body_dofs(rotation_center=np.asarray(rotation_center, dtype=float)),
@@ -274,6 +288,32 @@ def make_body(mesh, *, lid=True, rotation_center=(0.0, 0.0, 0.0), water_depth=np
     LOG.info("body %s: %d hull panels, %d lid panels", name, body.mesh.nb_faces,
              0 if lid_mesh is None else lid_mesh.nb_faces)
     return body
+
+
+def _check_lid_clearance(hull, lid_mesh, name):
+    """Warn when the lid panels are wider than MAX_LID_PANEL_OVER_DRAFT drafts of the hull.
+
+    Capytaine integrates the influence of one panel on a distant one with a
+    one-point rule; a lid within a draft h of the bottom, with panels much
+    wider than h, is "distant" from the bottom panels for that rule but not
+    in fact, and the solution is polluted (measured on the 3.0 x 0.75 x
+    0.0159 m barge of paper A Fig. 4: with 0.15 m panels the heave added mass
+    at 7 rad/s is 43 instead of 530 kg; with 0.05 m, +5-10 % damping).  Such
+    a lid is also not needed: the first irregular frequency satisfies
+    omega_1^2 = g k_1 coth(k_1 h) > g / h, above the highest frequency that
+    panels wider than h resolve (omega^2 = 2 pi g / (8 panels)).  Build thin
+    hulls with ``lid=False``.
+    """
+    depth = -float(np.min(hull.vertices[:, 2]))
+    edge = max_edge_length(lid_mesh)
+    if edge > MAX_LID_PANEL_OVER_DRAFT * depth * (1 + 1e-6):   # round-off of a mesh built at exactly 2 drafts
+        import warnings
+
+        warnings.warn(
+            f"{name}: irregular-frequency lid panels of {edge:.3g} m are wider than {MAX_LID_PANEL_OVER_DRAFT:g} "
+            f"drafts ({depth:.3g} m): Capytaine's one-point quadrature between lid and bottom is inaccurate; "
+            f"the first irregular frequency is above sqrt(g / draft) = {np.sqrt(DEFAULTS['g'] / depth):.3g} rad/s "
+            "anyway, so build this hull with lid=False", ResolutionWarning, stacklevel=3)
 
 
 # --------------------------------------------------------------------------
@@ -530,6 +570,63 @@ def box_barge(length, beam, draft, *, panel_size=None, omega_max=None, panels_pe
         lid = lb.build(f"lid_{name}")
     return make_body(b.build(name), lid=lid, rotation_center=rotation_center, water_depth=water_depth,
                      panel_size=h, center_of_mass=center_of_mass, mass=mass, name=name)
+
+
+def clustered_box_barge(length, beam, draft, *, panel_size=None, panels=None, lid=False, water_depth=np.inf,
+                        center_of_mass=None, mass=None):
+    """Rectangular barge with cosine-spaced panels clustered at its edges, for thin (B/h >> 1) barges.
+
+    A uniform mesh needs panels smaller than the draft before a very shallow
+    barge's bilge flow is resolved (on the 3.0 x 0.75 x 0.0159 m barge of
+    paper A Fig. 4 the heave added mass of :func:`box_barge` converges at
+    first order: 938 / 960 / 993 kg at 0.15 / 0.1 / 0.025 m panels); cosine
+    spacing along x, y and z resolves the edges with a few dozen panels per
+    side (1003 kg at 120 x 32 x 2, 996 kg at 60 x 16 x 2).  Used for paper
+    A's shallow-draft comparisons.
+
+    Parameters
+    ----------
+    length, beam, draft : float
+        m; the box spans |x| <= length/2, |y| <= beam/2, -draft <= z <= 0.
+    panel_size : float, optional
+        Largest panel edge, m (the middle panels of the cosine spacing): n =
+        pi s / (2 panel_size) panels on a side of length s (even, at least 2;
+        at least 2 over the draft).
+    panels : 3-tuple of int, optional
+        Panels along x, y and z instead of ``panel_size``.
+    lid : bool, default False
+        Irregular-frequency lid on the whole waterplane, on the hull's
+        waterline nodes.  Not needed for a thin barge: its first irregular
+        frequency is above sqrt(g / draft) (see :func:`make_body`, which warns
+        when a lid's panels are wider than two drafts).
+    water_depth : float, default ``np.inf``
+        Checked against the draft, m.
+    center_of_mass, mass : optional
+        Passed to the FloatingBody.
+
+    Returns
+    -------
+    capytaine.FloatingBody
+        Rigid-body dofs about the origin (waterline, midship, centreline).
+    """
+    _positive(length=length, beam=beam, draft=draft)
+    if (panel_size is None) == (panels is None):
+        raise ValueError("give exactly one of panel_size (m) and panels (nx, ny, nz)")
+    if panel_size is not None:
+        _positive(panel_size=panel_size)
+        panels = tuple(max(2, 2 * math.ceil(np.pi * s / (4 * panel_size))) for s in (length, beam)) + (
+            max(2, math.ceil(np.pi * draft / (2 * panel_size))),)
+    panels = tuple(panels)
+    if len(panels) != 3 or any(int(n) != n or n < 1 for n in panels):
+        raise ValueError(f"panels must be three positive integers (nx, ny, nz), got {panels!r}")
+    nx, ny, nz = (int(n) for n in panels)
+    name = f"clustered_box_{length:g}x{beam:g}x{draft:g}"
+    if lid:
+        lb = MeshBuilder()
+        _add_rect_plate(lb, cosine_nodes(-length / 2, length / 2, nx), cosine_nodes(-beam / 2, beam / 2, ny), 0.0)
+        lid = lb.build(f"lid_{name}")
+    return make_body(open_box_mesh(length, beam, draft, nx, ny, nz, cosine=True), lid=lid,
+                     water_depth=water_depth, center_of_mass=center_of_mass, mass=mass, name=name)
 
 
 def triangular_deck(length=108.0, beam=124.6, draft=3.05, *, panel_size=None, omega_max=None,

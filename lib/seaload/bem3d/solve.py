@@ -33,7 +33,7 @@ import capytaine as cpt
 
 from ..constants import DEFAULTS
 from ..waves import check_omega, check_water_depth, wavenumber
-from .bodies import max_panel_size
+from .bodies import ResolutionWarning, max_panel_size
 
 LOG = logging.getLogger(__name__)
 
@@ -47,10 +47,6 @@ WALL_CLOCK_ATTRS = ("creation_of_dataset", "start_of_computation", "end_of_compu
 
 #: Delhommeau settings used by every solve of the workbook.
 GREEN_FUNCTION_SETTINGS = {"finite_depth_prony_decomposition_method": "fortran"}
-
-
-class ResolutionWarning(UserWarning):
-    """Frequencies beyond what the mesh resolves (wavelength < 5 panel edges)."""
 
 
 def make_solver(method="indirect"):
