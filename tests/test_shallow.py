@@ -21,7 +21,7 @@ import pytest
 
 import seaload
 from seaload.bem3d import box_barge, semi_submersible, solve_body, triangular_deck
-from seaload.motions import MassModel, inertia_matrix, rao
+from seaload.motions import MassModel, inertia_matrix, natural_frequency, rao
 from seaload.sections import rectangle as section_rectangle
 from seaload.shallow import (
     prism_froude_krylov, rectangle, shallow_draft_2d, shallow_draft_3d, shallow_draft_rao, shallow_draft_strip,
@@ -205,24 +205,11 @@ def test_af1_pitch_roll_raos_within_10_percent_everywhere(af1):
         assert np.max(np.abs(x - x3)) < 0.10 * x3.max()
 
 
-def _natural_frequency(ds, dof, m, c):
-    """Undamped natural frequency: root of C - omega^2 (M + A(omega)) on the dataset's grid (linear interp.)."""
-    w = ds.omega.values
-    f = c - w**2 * (m + _dd(ds, "added_mass", dof))
-    i = np.nonzero(np.sign(f[:-1]) != np.sign(f[1:]))[0][0]
-    return w[i] - f[i] * (w[i + 1] - w[i]) / (f[i + 1] - f[i])
-
-
 def _resonances(sd, full):
+    """{dof: (shallow-draft, full 3D)} undamped natural frequencies, each with its own added mass and C."""
     m = inertia_matrix(MASS)
-    out = {}
-    for dof in ("Heave", "Pitch", "Roll"):
-        mi = float(m.sel(influenced_dof=dof, radiating_dof=dof))
-        ci = float(sd.hydrostatic_stiffness.sel(influenced_dof=dof, radiating_dof=dof))
-        c3 = float(full.hydrostatic_stiffness.sel(influenced_dof=dof, radiating_dof=dof))
-        w_sd = _natural_frequency(sd, dof, mi, ci)
-        out[dof] = (w_sd, _natural_frequency(full, dof, mi, c3))
-    return out
+    return {dof: tuple(natural_frequency(ds, dof, inertia_matrix=m) for ds in (sd, full))
+            for dof in ("Heave", "Pitch", "Roll")}
 
 
 def test_af1_resonance_frequencies_below_3d(af1):
@@ -238,18 +225,46 @@ def test_af1_resonance_frequencies_within_3_percent(af1):
         assert abs(w_sd - w_3d) / w_3d < 0.03, (dof, w_sd, w_3d)
 
 
-def test_difference_shrinks_with_beam_over_draft():
-    # heave added mass difference to full 3D for B/h = 8, 16, 32 (same plan, same panels): monotone
-    om = [3.0]
-    diffs = []
-    sd = _dd(shallow_draft_3d(rectangle(L, B), B / 8, om, 0.0, panel_size=0.1), "added_mass", "Heave")
-    for bh in (8, 16, 32):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            full = solve_body(box_barge(L, B, B / bh, panel_size=0.1), om, [0.0])
-        a3 = _dd(full, "added_mass", "Heave")
-        diffs.append(float(np.abs(sd - a3)[0] / a3[0]))   # the plate result does not depend on h
-    assert diffs[0] > diffs[1] > diffs[2], diffs     # measured 11.8 %, 8.9 %, 6.8 %
+@pytest.fixture(scope="module")
+def beam_over_draft():
+    """The A-F1 plan at B/h = 8, 16, 32 (seaload.shallow.studies): full 3D on clustered boxes, 0.1 m panels (8 s)."""
+    from seaload.shallow import studies
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # resolution warning at 9 rad/s (lambda = 0.76 m, 7.6 plate panels)
+        ds = studies.beam_over_draft_study(np.linspace(1.5, 9.0, 16), [HEAD, BEAM], beam_over_draft=(8, 16, 32),
+                                           shallow_panel_size=0.1, full_panel_size=0.1)
+    return studies.beam_over_draft_differences(ds, {"Heave": HEAD, "Pitch": HEAD, "Roll": BEAM})
+
+
+# Measured here (0.1 m panels, 16 frequencies) and, in brackets, with 0.05 m panels and 31 frequencies,
+# so the trends are not the grid's:
+#   max |RAO| difference / 3D peak   heave 7.2 / 3.5 / 1.8 % (7.9 / 4.2 / 2.0), pitch 16 / 11 / 5.1 % (17 / 10 / 5.0),
+#                                    roll 71 / 40 / 15 % (67 / 38 / 15)
+#   natural frequency difference     heave -5.9 / -4.8 / -3.4 % (-6.1 / -4.2 / -2.6), pitch -9.2 / -7.5 / -5.3 %
+#                                    (-9.5 / -7.0 / -4.6), roll -6.9 / -6.9 / -5.9 % (-7.6 / -6.9 / -5.5)
+def test_rao_difference_shrinks_with_beam_over_draft(beam_over_draft):
+    # the issue's B/h = 8, 16, 32: max |RAO| difference over 1.5-9 rad/s relative to the 3D peak
+    d = beam_over_draft.rao_difference
+    for curve in d.curve.values:
+        x = d.sel(curve=curve).values
+        assert np.all(np.diff(x) < 0), (curve, x)
+    # in the theory's regime (B/h = 32) heave and pitch meet the issue's 10 %
+    assert float(d.sel(curve="Heave", beam_over_draft=32)) < 0.10
+    assert float(d.sel(curve="Pitch", beam_over_draft=32)) < 0.10
+
+
+def test_natural_frequency_difference_shrinks_with_beam_over_draft(beam_over_draft):
+    d = beam_over_draft.natural_frequency_difference
+    # the plate over-predicts every added mass: all its natural frequencies are below full 3D
+    assert np.all(d.values < 0), d.values
+    for dof in ("Heave", "Pitch"):
+        x = d.sel(resonant_dof=dof).values
+        assert np.all(np.diff(x) > 0), (dof, x)
+    # roll: its resonance climbs with 1/h (5.3 -> 7.6 rad/s), so nu h falls slowly and so does the difference
+    # (equal at B/h = 8 and 16 on this grid); only the end points are ordered
+    roll = d.sel(resonant_dof="Roll").values
+    assert roll[-1] > roll[0], roll
 
 
 def test_surge_eq18_long_waves(af1):

@@ -43,10 +43,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 
-from ..bem3d import box_barge, semi_submersible, solve_body, triangular_deck
+from ..bem3d import box_barge, clustered_box_barge, semi_submersible, solve_body, triangular_deck
 from ..constants import DEFAULTS
 from ..io import finalize_dataset
-from ..motions import MassModel, inertia_matrix, rao
+from ..motions import MassModel, inertia_matrix, natural_frequency, rao
 from ..waves import wavenumber
 from .plan import rectangle, triangle, twin_pontoons
 from .plate3d import shallow_draft_3d, shallow_draft_rao
@@ -57,7 +57,7 @@ LOG = logging.getLogger(__name__)
 __all__ = [
     "PAPER_A", "METHODS", "TIMING_ATTR", "ShallowCase", "paper_a_case", "wave_direction_from_paper_a",
     "omega_for_wavelength", "compare_methods", "combine_studies", "response", "accuracy", "without_timings",
-    "plot_case",
+    "plot_case", "beam_over_draft_study", "beam_over_draft_differences", "plot_beam_over_draft", "RESONANT_DOFS",
 ]
 
 #: Paper A Figs. 1-4 inputs, as stated (OCR, CASES.md §A) and as assumed where the paper is silent.
@@ -65,7 +65,9 @@ PAPER_A = {
     # A-F1: Brown, Eatock Taylor & Patel (1983) barge; L, B, h stated.  Assumed (not in paper A): free floating,
     # G on the waterline above the centre of flotation, k_xx = 0.375 B, k_yy = L / 4, k_zz = 0.62 m
     # (the values of tests/test_shallow.py and benchmarks/paper_a.py).
-    "F1": {"length": 2.4, "beam": 0.8, "draft": 0.105, "radii_of_gyration": (0.3, 0.6, 0.62)},
+    "F1": {"length": 2.4, "beam": 0.8, "draft": 0.105, "radii_of_gyration": (0.3, 0.6, 0.62),
+           # the issue's B/h sweep of the same plan (draft B / ratio, mass rho V, the same radii of gyration)
+           "beam_over_draft": (8.0, 16.0, 32.0)},
     # A-F2: Takaki, Arakawa & Tasai (1971) model; paper A's sketch is illegible ("520", "Deck", "R").
     # Assumed: two box pontoons 2.0 x 0.4 x 0.2 m, centrelines 1.2 m apart (overall breadth B = 1.6 m,
     # the B of lambda/B), transit draught 0.05 m (B/h = 8 per pontoon), columns dry; free floating,
@@ -169,11 +171,17 @@ def paper_a_case(figure, *, rho=PAPER_A["rho"]):
     if figure not in ("F1", "F2", "F3", "F4"):
         raise ValueError(f"figure must be one of 'F1', 'F2', 'F3', 'F4', got {figure!r}")
     p = PAPER_A[figure]
-    if figure in ("F1", "F4"):
+    if figure == "F1":
         L, B, h = p["length"], p["beam"], p["draft"]
         mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
         return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: box_barge(
             L, B, h, panel_size=s, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass), L, B, strip=True)
+    if figure == "F4":
+        # B/h = 47: full 3D on the edge-clustered box without a lid (see beam_over_draft_study)
+        L, B, h = p["length"], p["beam"], p["draft"]
+        mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
+        return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: _thin_barge(
+            L, B, h, p["radii_of_gyration"], s, rho)[1], L, B, strip=True)
     if figure == "F2":
         plan = twin_pontoons(p["pontoon_length"], p["pontoon_beam"], p["pontoon_spacing"])
         h = p["draft"]
@@ -199,7 +207,8 @@ def _rao_3d(case, omega, beta, panel_size, water_depth, rho, g):
     body = case.full_body(panel_size)
     ds, cpu = _timed(lambda: solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g))
     xi = rao(ds, inertia_matrix=inertia_matrix(case.mass_model))
-    return xi, int(body.mesh.nb_faces + body.lid_mesh.nb_faces), cpu
+    lid = 0 if body.lid_mesh is None else body.lid_mesh.nb_faces
+    return xi, int(body.mesh.nb_faces + lid), cpu
 
 
 def _rao_shallow_3d(case, omega, beta, panel_size, water_depth, rho, g):
@@ -284,6 +293,160 @@ def compare_methods(case, omega, wave_direction, *, full_panel_size, shallow_pan
         "omega": omega, "wave_direction": beta, "full_panel_size": full_panel_size,
         "shallow_panel_size": shallow_panel_size, "strip_panels": strip_panels, "water_depth": water_depth,
         "rho": rho, "g": g})
+
+
+#: the dofs with hydrostatic restoring, whose natural frequencies :func:`beam_over_draft_study` compares
+RESONANT_DOFS = ("Heave", "Roll", "Pitch")
+
+
+def _thin_barge(length, beam, draft, radii, full_panel_size, rho):
+    mm = _free_floating(length * beam * draft, radii, rho)
+    body = clustered_box_barge(length, beam, draft, panel_size=full_panel_size, center_of_mass=(0.0, 0.0, 0.0),
+                               mass=mm.mass)
+    return mm, body
+
+
+def beam_over_draft_study(omega, wave_direction, *, beam_over_draft=PAPER_A["F1"]["beam_over_draft"],
+                          shallow_panel_size, full_panel_size, figure="F1", water_depth=PAPER_A["water_depth"],
+                          rho=PAPER_A["rho"], g=PAPER_A["g"]):
+    """The 3D shallow-draft theory against full 3D as the beam/draft ratio grows, on one paper A barge plan.
+
+    Paper A §3.1 assumes B/h >> 1; the workbook's issue asks that the
+    difference from full 3D shrink as B/h grows (B/h = 8, 16, 32 on the A-F1
+    plan).  For each ratio the barge of :data:`PAPER_A` ``[figure]`` gets the
+    draft h = B / ratio, free floating (m = rho L B h, G on the waterline)
+    with the same radii of gyration.  Full 3D uses the cosine-clustered box
+    without a lid (:func:`seaload.bem3d.clustered_box_barge`): a thin barge's
+    bilge flow needs edge panels smaller than the draft, and a lid within a
+    draft of the bottom pollutes the solution while its first irregular
+    frequency, above sqrt(g/h) (> 9.9 rad/s at B/h = 8), is out of range.
+
+    Parameters
+    ----------
+    omega : array_like
+        rad/s, ascending; must bracket every natural frequency (they rise as
+        h falls: about 5-8 rad/s for the A-F1 plan at B/h = 8-32) and stay
+        below the first irregular frequency of the thickest hull (A-F1 plan,
+        B/h = 8: 10.2 rad/s).
+    wave_direction : array_like
+        rad (Capytaine's convention).
+    beam_over_draft : sequence of float
+        B/h ratios.
+    shallow_panel_size, full_panel_size : float
+        Largest panel edge of S_0 and of the full-3D clustered box, m.
+    figure : {"F1", "F4"}
+        Which rectangular barge plan of :data:`PAPER_A`.
+    water_depth, rho, g : float
+        m, kg/m^3, m/s^2.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``RAO`` (complex, m/m, rad/m) on (beam_over_draft, method, omega,
+        wave_direction, radiating_dof) and ``natural_frequency`` (rad/s,
+        :func:`seaload.motions.natural_frequency`, uncoupled, each method with
+        its own added mass and hydrostatics) on (beam_over_draft, method,
+        resonant_dof); coordinates ``draft`` on ``beam_over_draft`` and
+        ``unknowns`` on (beam_over_draft, method).  Methods "3D" and
+        "shallow 3D".
+    """
+    if figure not in ("F1", "F4"):
+        raise ValueError(f"figure must be a rectangular barge, 'F1' or 'F4', got {figure!r}")
+    ratios = [float(r) for r in beam_over_draft]
+    if not ratios or min(ratios) <= 1.0:
+        raise ValueError(f"beam_over_draft ratios must be > 1 (a shallow draft), got {beam_over_draft!r}")
+    omega = np.sort(np.atleast_1d(np.asarray(omega, float)))
+    beta = np.sort(np.atleast_1d(np.asarray(wave_direction, float)))
+    p = PAPER_A[figure]
+    L, B = p["length"], p["beam"]
+    raos, freqs, unknowns = [], [], []
+    for r in ratios:
+        h = B / r
+        mm, body = _thin_barge(L, B, h, p["radii_of_gyration"], full_panel_size, rho)
+        full = solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g)
+        sd = shallow_draft_3d(rectangle(L, B), h, omega, beta, water_depth=water_depth,
+                              panel_size=shallow_panel_size, rho=rho, g=g, mass_model=mm)
+        m = inertia_matrix(mm)
+        raos.append([rao(full, inertia_matrix=m).drop_attrs(), shallow_draft_rao(sd).drop_attrs()])
+        freqs.append([[natural_frequency(ds, dof, inertia_matrix=m) for dof in RESONANT_DOFS] for ds in (full, sd)])
+        unknowns.append([int(body.mesh.nb_faces), int(sd.attrs["nb_panels"])])
+    methods = ["3D", "shallow 3D"]
+    xi = xr.concat([xr.concat(pair, dim="method", coords="minimal", compat="override", join="exact")
+                    for pair in raos], dim="beam_over_draft", coords="minimal", compat="override", join="exact")
+    ds = xi.to_dataset(name="RAO").assign_coords(beam_over_draft=ratios, method=methods,
+                                                 resonant_dof=list(RESONANT_DOFS))
+    ds["RAO"].attrs = {"long_name": "Response amplitude operator", "units": "m/m or rad/m"}
+    ds["natural_frequency"] = (("beam_over_draft", "method", "resonant_dof"), np.array(freqs))
+    ds["natural_frequency"].attrs = {"long_name": "Undamped natural frequency (uncoupled)", "units": "rad/s"}
+    ds = ds.assign_coords(draft=("beam_over_draft", [B / r for r in ratios]),
+                          unknowns=(("beam_over_draft", "method"), np.array(unknowns)))
+    ds["beam_over_draft"].attrs = {"long_name": "B/h", "units": "1"}
+    ds["draft"].attrs = {"long_name": "Draft h", "units": "m"}
+    ds["method"].attrs = {"long_name": "Method (3D: Capytaine; shallow: Wu & Price 1986 §3)", "units": "1"}
+    ds["resonant_dof"].attrs = {"long_name": "Degree of freedom with restoring", "units": "1"}
+    ds["unknowns"].attrs = {"long_name": "Unknowns of the integral equation (panels)", "units": "1"}
+    return finalize_dataset(ds, method="3D+shallow 3D", parameters={
+        "figure": figure, "beam_over_draft": ratios, "length": L, "beam": B,
+        "radii_of_gyration": list(p["radii_of_gyration"]), "omega": omega, "wave_direction": beta,
+        "shallow_panel_size": shallow_panel_size, "full_panel_size": full_panel_size, "water_depth": water_depth,
+        "rho": rho, "g": g})
+
+
+def beam_over_draft_differences(ds, curves):
+    """Shallow 3D against full 3D in a :func:`beam_over_draft_study`, per B/h.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        From :func:`beam_over_draft_study`.
+    curves : dict
+        ``{dof: wave_direction (rad)}``, the RAO curves to compare.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rao_difference`` (max over omega of |X_sd| - |X_3D| in magnitude,
+        over the 3D curve's peak) on (beam_over_draft, curve) and
+        ``natural_frequency_difference`` ((omega_sd - omega_3D) / omega_3D) on
+        (beam_over_draft, resonant_dof); both fractions.
+    """
+    sel = {"method": "shallow 3D"}
+    rao_diff = [accuracy(abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=b, method="nearest")))
+                .sel(sel).reset_coords(drop=True) for dof, b in curves.items()]
+    out = xr.Dataset({"rao_difference": xr.concat(rao_diff, dim="curve").assign_coords(curve=list(curves))})
+    f = ds.natural_frequency
+    ref = f.sel({"method": "3D"})
+    out["natural_frequency_difference"] = ((f.sel(sel) - ref) / ref).reset_coords(drop=True)
+    out["rao_difference"].attrs = {"long_name": "max |ΔRAO| / 3D peak", "units": "1"}
+    out["natural_frequency_difference"].attrs = {"long_name": "Natural frequency, shallow 3D / 3D - 1", "units": "1"}
+    return out
+
+
+def plot_beam_over_draft(ds, panels, *, x="omega"):
+    """|RAO| against ``x`` for every B/h of a :func:`beam_over_draft_study`: colour per B/h, line style per method.
+
+    ``panels``: list of (title, dof, wave_direction rad).  Returns ``(fig, axes)``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .. import plotting
+
+    fig, axes = plotting.figure(1, len(panels), width=3.4 * len(panels), height=3.2, squeeze=False)
+    axes = axes.ravel()
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, (title, dof, beta) in zip(axes, panels):
+        for i, r in enumerate(ds.beam_over_draft.values):
+            for m in ds.method.values:
+                da = abs(ds.RAO.sel(beam_over_draft=r, radiating_dof=dof).sel(wave_direction=beta, method="nearest")
+                         .sel({"method": m}))
+                da.attrs = {"long_name": f"|{dof}| / a", "units": "rad/m" if dof in ("Roll", "Pitch", "Yaw") else "m/m"}
+                style = {k: v for k, v in _STYLES[str(m)].items() if k != "color"}
+                label = f"B/h = {r:g}" if m == "3D" else (str(m) if i == 0 else None)
+                plotting.line(ax, da, x, color=colours[i % len(colours)], label=label, **style)
+        ax.set_title(title, fontsize=9)
+        ax.set_ylim(bottom=0.0)
+    axes[0].legend(fontsize=7)
+    return fig, axes
 
 
 def without_timings(ds):
