@@ -411,7 +411,8 @@ def beam_over_draft_differences(ds, curves):
         (beam_over_draft, resonant_dof); both fractions.
     """
     sel = {"method": "shallow 3D"}
-    rao_diff = [accuracy(abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=b, method="nearest")))
+    # headings must be in the dataset (to round-off): a "nearest" pick would hide a wrong convention
+    rao_diff = [accuracy(abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=b, method="nearest", tolerance=1e-9)))
                 .sel(sel).reset_coords(drop=True) for dof, b in curves.items()]
     out = xr.Dataset({"rao_difference": xr.concat(rao_diff, dim="curve").assign_coords(curve=list(curves))})
     f = ds.natural_frequency
@@ -437,7 +438,8 @@ def plot_beam_over_draft(ds, panels, *, x="omega"):
     for ax, (title, dof, beta) in zip(axes, panels):
         for i, r in enumerate(ds.beam_over_draft.values):
             for m in ds.method.values:
-                da = abs(ds.RAO.sel(beam_over_draft=r, radiating_dof=dof).sel(wave_direction=beta, method="nearest")
+                da = abs(ds.RAO.sel(beam_over_draft=r, radiating_dof=dof).sel(wave_direction=beta, method="nearest",
+                                                                               tolerance=1e-9)
                          .sel({"method": m}))
                 da.attrs = {"long_name": f"|{dof}| / a", "units": "rad/m" if dof in ("Roll", "Pitch", "Yaw") else "m/m"}
                 style = {k: v for k, v in _STYLES[str(m)].items() if k != "color"}
