@@ -49,14 +49,9 @@ from _timing import timed  # noqa: E402  (benchmarks/ is on sys.path when a scri
 HEAD, BEAM = sd.wave_direction_from_paper_a([180.0, 90.0])
 
 
-def _grid(case_name, n):
-    if case_name == "F1":
-        return np.linspace(2.5, 7.5, n)
-    if case_name == "F2":
-        return np.linspace(*sd.omega_for_wavelength(np.array([6.0, 0.5]) * 1.6), n)
-    if case_name == "F3":
-        return 2 * np.pi / np.linspace(6.0, 20.0, n)[::-1]
-    return np.linspace(*sd.omega_for_wavelength(np.array([2.5, 0.3]) * 3.0), n)
+def _grid(case, n):
+    # the A notebook's frequencies, but A-F1 over 2.5-7.5 rad/s (the band of the README's A-F1 table)
+    return np.linspace(2.5, 7.5, n) if case.name == "F1" else sd.paper_a_omega(case, n)
 
 
 #: per case: RAO curves (dof, wave_direction), shallow-3D plate panel sizes, full-3D panel sizes, reference
@@ -89,7 +84,7 @@ def errors(r, ref, curves, band=None):
 def run_case(name, quick):
     case = sd.paper_a_case(name)
     setup = dict(SETUP[name], **(QUICK[name] if quick else {}))
-    omega = _grid(name, 3 if quick else 6)
+    omega = _grid(case, 3 if quick else 6)
     betas = sorted({b for _, b in setup["curves"]})
     m = inertia_matrix(case.mass_model)
     t0 = time.perf_counter()

@@ -110,6 +110,8 @@ def test_response_units(f1_long_waves):
     assert np.allclose(sd.response(ds, "Pitch", head, "deg_per_mm"), rad * 180 / np.pi / 1000, rtol=1e-14)
     assert sd.response(ds, "Pitch", head, "deg_per_mm").attrs["units"] == "deg/mm"
     assert sd.response(ds, "Heave", head).attrs["units"] == "m/m"
+    with pytest.raises(KeyError):
+        sd.response(ds, "Heave", 0.0)      # not a heading of the dataset (pi and pi/2): no silent nearest pick
     with pytest.raises(ValueError, match="quantity"):
         sd.response(ds, "Pitch", head, "dB")
     with pytest.raises(ValueError, match="rotations"):

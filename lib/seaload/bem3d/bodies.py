@@ -22,6 +22,7 @@ normals out of the body into the fluid.
 
 import logging
 import math
+import warnings
 
 import numpy as np
 import capytaine as cpt
@@ -307,8 +308,6 @@ def _check_lid_clearance(hull, lid_mesh, name):
     depth = -float(np.min(hull.vertices[:, 2]))
     edge = max_edge_length(lid_mesh)
     if edge > MAX_LID_PANEL_OVER_DRAFT * depth * (1 + 1e-6):   # round-off of a mesh built at exactly 2 drafts
-        import warnings
-
         warnings.warn(
             f"{name}: irregular-frequency lid panels of {edge:.3g} m are wider than {MAX_LID_PANEL_OVER_DRAFT:g} "
             f"drafts ({depth:.3g} m): Capytaine's one-point quadrature between lid and bottom is inaccurate; "

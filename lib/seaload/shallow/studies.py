@@ -56,7 +56,7 @@ LOG = logging.getLogger(__name__)
 
 __all__ = [
     "PAPER_A", "METHODS", "TIMING_ATTR", "ShallowCase", "paper_a_case", "wave_direction_from_paper_a",
-    "omega_for_wavelength", "compare_methods", "combine_studies", "response", "accuracy", "without_timings",
+    "omega_for_wavelength", "paper_a_omega", "compare_methods", "combine_studies", "response", "accuracy", "without_timings",
     "plot_case", "beam_over_draft_study", "beam_over_draft_differences", "plot_beam_over_draft", "RESONANT_DOFS",
 ]
 
@@ -124,6 +124,20 @@ def omega_for_wavelength(wavelength, water_depth=np.inf, g=DEFAULTS["g"]):
     return omega_from_ka(2 * np.pi / np.asarray(wavelength, float), 1.0, water_depth, g)
 
 
+def paper_a_omega(case, n):
+    """The ``n`` frequencies (rad/s, ascending) over which the A notebook plots ``case`` (a :class:`ShallowCase`).
+
+    A-F1: 1.5-8 rad/s (paper A Fig. 1's abscissa); A-F2: lambda/B from 6 to 0.5; A-F3: wave periods
+    6-20 s; A-F4: lambda/L from 2.5 to 0.3 (deep water).
+    """
+    if case.name == "F1":
+        return np.linspace(1.5, 8.0, n)
+    if case.name == "F3":
+        return np.sort(2 * np.pi / np.linspace(6.0, 20.0, n))
+    ref, span = (case.beam, (6.0, 0.5)) if case.name == "F2" else (case.length, (2.5, 0.3))
+    return np.linspace(*omega_for_wavelength(np.array(span) * ref), n)
+
+
 @dataclass(frozen=True)
 class ShallowCase:
     """One paper A shallow-draft case: waterplane, draft, mass model and the full-3D hull builder.
@@ -171,17 +185,13 @@ def paper_a_case(figure, *, rho=PAPER_A["rho"]):
     if figure not in ("F1", "F2", "F3", "F4"):
         raise ValueError(f"figure must be one of 'F1', 'F2', 'F3', 'F4', got {figure!r}")
     p = PAPER_A[figure]
-    if figure == "F1":
+    if figure in ("F1", "F4"):
         L, B, h = p["length"], p["beam"], p["draft"]
         mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
-        return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: box_barge(
+        # A-F4 (B/h = 47): full 3D on the edge-clustered box without a lid (see beam_over_draft_study)
+        hull = box_barge if figure == "F1" else clustered_box_barge
+        return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: hull(
             L, B, h, panel_size=s, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass), L, B, strip=True)
-    if figure == "F4":
-        # B/h = 47: full 3D on the edge-clustered box without a lid (see beam_over_draft_study)
-        L, B, h = p["length"], p["beam"], p["draft"]
-        mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
-        return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: _thin_barge(
-            L, B, h, p["radii_of_gyration"], s, rho)[1], L, B, strip=True)
     if figure == "F2":
         plan = twin_pontoons(p["pontoon_length"], p["pontoon_beam"], p["pontoon_spacing"])
         h = p["draft"]
@@ -299,13 +309,6 @@ def compare_methods(case, omega, wave_direction, *, full_panel_size, shallow_pan
 RESONANT_DOFS = ("Heave", "Roll", "Pitch")
 
 
-def _thin_barge(length, beam, draft, radii, full_panel_size, rho):
-    mm = _free_floating(length * beam * draft, radii, rho)
-    body = clustered_box_barge(length, beam, draft, panel_size=full_panel_size, center_of_mass=(0.0, 0.0, 0.0),
-                               mass=mm.mass)
-    return mm, body
-
-
 def beam_over_draft_study(omega, wave_direction, *, beam_over_draft=PAPER_A["F1"]["beam_over_draft"],
                           shallow_panel_size, full_panel_size, figure="F1", water_depth=PAPER_A["water_depth"],
                           rho=PAPER_A["rho"], g=PAPER_A["g"]):
@@ -362,7 +365,8 @@ def beam_over_draft_study(omega, wave_direction, *, beam_over_draft=PAPER_A["F1"
     raos, freqs, unknowns = [], [], []
     for r in ratios:
         h = B / r
-        mm, body = _thin_barge(L, B, h, p["radii_of_gyration"], full_panel_size, rho)
+        mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
+        body = clustered_box_barge(L, B, h, panel_size=full_panel_size, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass)
         full = solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g)
         sd = shallow_draft_3d(rectangle(L, B), h, omega, beta, water_depth=water_depth,
                               panel_size=shallow_panel_size, rho=rho, g=g, mass_model=mm)
@@ -411,9 +415,7 @@ def beam_over_draft_differences(ds, curves):
         (beam_over_draft, resonant_dof); both fractions.
     """
     sel = {"method": "shallow 3D"}
-    # headings must be in the dataset (to round-off): a "nearest" pick would hide a wrong convention
-    rao_diff = [accuracy(abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=b, method="nearest", tolerance=1e-9)))
-                .sel(sel).reset_coords(drop=True) for dof, b in curves.items()]
+    rao_diff = [accuracy(response(ds, dof, b)).sel(sel).reset_coords(drop=True) for dof, b in curves.items()]
     out = xr.Dataset({"rao_difference": xr.concat(rao_diff, dim="curve").assign_coords(curve=list(curves))})
     f = ds.natural_frequency
     ref = f.sel({"method": "3D"})
@@ -437,11 +439,9 @@ def plot_beam_over_draft(ds, panels, *, x="omega"):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for ax, (title, dof, beta) in zip(axes, panels):
         for i, r in enumerate(ds.beam_over_draft.values):
+            curve = response(ds.sel(beam_over_draft=r), dof, beta)
             for m in ds.method.values:
-                da = abs(ds.RAO.sel(beam_over_draft=r, radiating_dof=dof).sel(wave_direction=beta, method="nearest",
-                                                                               tolerance=1e-9)
-                         .sel({"method": m}))
-                da.attrs = {"long_name": f"|{dof}| / a", "units": "rad/m" if dof in ("Roll", "Pitch", "Yaw") else "m/m"}
+                da = curve.sel({"method": m})
                 style = {k: v for k, v in _STYLES[str(m)].items() if k != "color"}
                 label = f"B/h = {r:g}" if m == "3D" else (str(m) if i == 0 else None)
                 plotting.line(ax, da, x, color=colours[i % len(colours)], label=label, **style)
@@ -491,7 +491,8 @@ def response(ds, dof, wave_direction, quantity="amplitude"):
     dof : str
         Surge .. Yaw.
     wave_direction : float
-        rad (nearest heading of the dataset).
+        rad, one of the dataset's headings (to round-off: a nearest pick
+        would hide a wrong heading convention).
     quantity : {"amplitude", "deg_per_mm", "over_wave_slope"}
         X/a, Z/a (m/m; theta/a in rad/m for rotations); degrees per mm of
         wave amplitude (Fig. 1); theta/(k a), the rotation over the wave
@@ -503,7 +504,7 @@ def response(ds, dof, wave_direction, quantity="amplitude"):
     unit = units[dof in ("Roll", "Pitch", "Yaw")]
     if unit is None:
         raise ValueError(f"quantity {quantity!r} is for rotations (Roll, Pitch, Yaw), not {dof}")
-    x = abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=wave_direction, method="nearest"))
+    x = abs(ds.RAO.sel(radiating_dof=dof).sel(wave_direction=wave_direction, method="nearest", tolerance=1e-9))
     if quantity == "deg_per_mm":
         x = np.degrees(x) / 1000.0
     elif quantity == "over_wave_slope":
