@@ -163,10 +163,10 @@ def test_lid_removes_irregular_frequency_spike():
 
 
 def test_finite_depth_below_reliable_kd_is_refused(small_box):
-    """Capytaine 3.0's finite-depth Green function is erratic below k d ~ 0.13 (bem3d.solve.MIN_KD): refuse."""
+    """Below the validated range of the finite-depth Green function (bem3d.solve.MIN_KD = 0.01): refuse."""
     from seaload.bem3d import MIN_KD
 
     depth = 20.0
     omega_low = np.sqrt(9.81 * (0.5 * MIN_KD / depth) * np.tanh(0.5 * MIN_KD))  # k d = MIN_KD / 2
-    with pytest.raises(ValueError, match="unreliable"):
+    with pytest.raises(ValueError, match="validated range"):
         solve_body(small_box, [omega_low, 1.0], 0.0, water_depth=depth)

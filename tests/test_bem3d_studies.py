@@ -117,14 +117,14 @@ def test_long_wave_heave_force_of_the_design_chart():
 
 
 def test_shallow_long_waves_are_not_solved():
-    """k d < MIN_KD: Capytaine's finite-depth Green function is unreliable, so no solve (NaN) or an error."""
-    case = studies.design_chart_case(1.0, 1.5, ka=[0.05, 0.6], wave_direction=[0.0], panel_size=10.0)
+    """k d < MIN_KD = 0.01, below the validated finite-depth Green function: no solve (NaN) or an error."""
+    case = studies.design_chart_case(1.0, 1.5, ka=[0.02, 0.05], wave_direction=[0.0], panel_size=10.0)
     a33 = case.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
-    assert np.isnan(a33[0]) and np.isfinite(a33[1])     # k d = 0.019 and 0.225
+    assert np.isnan(a33[0]) and np.isfinite(a33[1])     # k d = 0.0075 and 0.019 (paper D's ka = 0.05)
     with pytest.raises(ValueError, match="k d"):
-        studies.barge_responses(studies.paper_d_barge("F12"), [0.05], water_depth=10.0, panel_size=10.0)
+        studies.barge_responses(studies.paper_d_barge("F12"), [0.005], water_depth=10.0, panel_size=10.0)
     with pytest.raises(ValueError, match="k d"):
-        studies.barge_drift(studies.paper_d_barge("F7"), [0.05], [0.0], water_depth=10.0, panel_size=10.0)
+        studies.barge_drift(studies.paper_d_barge("F7"), [0.005], [0.0], water_depth=10.0, panel_size=10.0)
 
 
 def test_drift_vanishes_in_long_waves_and_is_positive_along_short_waves():

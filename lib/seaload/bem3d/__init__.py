@@ -12,18 +12,35 @@ from .bodies import (
     make_body,
     max_panel_size,
     hemisphere,
+    truncated_cylinder,
     box_barge,
     clustered_box_barge,
     triangular_deck,
     semi_submersible,
     swath,
 )
-from .solve import solve_body, make_solver, check_kd, ResolutionWarning, MIN_KD, MIN_PANELS_PER_WAVELENGTH
+from .solve import solve_body, make_solver, make_green_function, check_kd, ResolutionWarning, MIN_KD, MIN_PANELS_PER_WAVELENGTH
+from .green import FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
+from .limits import (
+    long_wave_heave_damping,
+    long_wave_heave_added_mass_slope,
+    long_wave_heave_force,
+    long_wave_surge_rao,
+    long_wave_heave_damping_2d,
+)
 from .converge import converge, richardson, representative_panel_size, THEORETICAL_ORDER
 
 __all__ = [
     "solve_body",
     "make_solver",
+    "make_green_function",
+    "FiniteDepthGreenFunction",
+    "MIN_KD_FINITE_DEPTH",
+    "long_wave_heave_damping",
+    "long_wave_heave_added_mass_slope",
+    "long_wave_heave_force",
+    "long_wave_surge_rao",
+    "long_wave_heave_damping_2d",
     "check_kd",
     "MIN_KD",
     "ResolutionWarning",
@@ -37,6 +54,7 @@ __all__ = [
     "make_body",
     "max_panel_size",
     "hemisphere",
+    "truncated_cylinder",
     "box_barge",
     "clustered_box_barge",
     "triangular_deck",

@@ -523,6 +523,74 @@ def hemisphere(radius=1.0, *, panel_size=None, omega_max=None, panels_per_wavele
                             name=mesh.name)
 
 
+def _clustered(a, b, n, clustering):
+    """n + 1 nodes from a to b, refined towards b: uniform for clustering = 0, half-cosine for 1."""
+    s = np.linspace(0.0, 1.0, n + 1)
+    t = (1.0 - clustering) * s + clustering * np.sin(0.5 * np.pi * s)
+    return a + (b - a) * t
+
+
+def truncated_cylinder(radius, draft, *, panel_size, clustering=0.6, lid=False, rotation_center=(0.0, 0.0, 0.0),
+                       water_depth=np.inf, n_theta=None):
+    """Floating truncated vertical circular cylinder, axis z, axisymmetric mesh refined at the bottom corner.
+
+    The classic validation body (Yeung 1981, Garrett 1971; eigenfunction solution in tests/oracles/cylinder.py).
+    The profile runs down the side from the waterline and in along the bottom to the axis; both legs are
+    refined towards the sharp corner r = radius, z = -draft (``clustering``: 0 uniform, 1 half-cosine, with
+    the largest panel ``panel_size`` at the waterline and the axis).
+
+    Parameters
+    ----------
+    radius, draft : float
+        m, > 0.
+    panel_size : float
+        Largest panel edge, m (also sets the ``n_theta`` panels around, unless given).
+    clustering : float in [0, 1], default 0.6
+    lid : bool, default False
+        Irregular-frequency lid (a disk on z = 0, same radial and angular divisions as the bottom).
+    rotation_center : 3-tuple, default (0, 0, 0)
+    water_depth : float, default inf
+        m; checked against the draft.
+    n_theta : int, optional
+        Panels around the circumference (default: ceil(2 pi radius / panel_size), at least 16, a multiple of 4).
+
+    Returns
+    -------
+    capytaine.FloatingBody
+        Hull mesh a ``capytaine.RotationSymmetricMesh``.
+    """
+    _positive(radius=radius, draft=draft, panel_size=panel_size)
+    if not 0.0 <= clustering <= 1.0:
+        raise ValueError(f"clustering must be in [0, 1], got {clustering!r}")
+    if np.isfinite(water_depth) and water_depth <= draft:
+        raise ValueError(f"water_depth = {water_depth:g} m is not deeper than the draft {draft:g} m")
+    # the first panel away from the waterline / axis is the largest; dividing the length by the mean
+    # spacing (1 - clustering/pi... ) keeps it near panel_size
+    mean_factor = 1.0 - clustering * (1.0 - 2.0 / np.pi)
+    n_side = max(2, int(np.ceil(draft / panel_size / mean_factor * (1.0 + 0.5 * clustering))))
+    n_bottom = max(2, int(np.ceil(radius / panel_size / mean_factor * (1.0 + 0.5 * clustering))))
+    if n_theta is None:
+        n_theta = max(16, 4 * int(np.ceil(2 * np.pi * radius / panel_size / 4)))
+    z = _clustered(0.0, -draft, n_side, clustering)
+    r = _clustered(0.0, radius, n_bottom, clustering)[::-1]
+    profile = np.concatenate([np.stack([np.full_like(z, radius), 0 * z, z], axis=1),
+                              np.stack([r[1:], 0 * r[1:], np.full_like(r[1:], -draft)], axis=1)])
+    name = f"cylinder_r{radius:g}_t{draft:g}_{n_side}x{n_bottom}x{n_theta}"
+    mesh = cpt.RotationSymmetricMesh.from_profile_points(profile, n=int(n_theta), name=name)
+    full = mesh.merged()
+    if float(np.sum(full.faces_centers[:, 2] * full.faces_normals[:, 2] * full.faces_areas)) < 0:
+        mesh = cpt.RotationSymmetricMesh.from_profile_points(profile[::-1].copy(), n=int(n_theta), name=name)
+    check_hull_mesh(mesh, water_depth)
+    lid_mesh = None
+    if lid:
+        rl = _clustered(0.0, radius, n_bottom, clustering)
+        lid_mesh = cpt.RotationSymmetricMesh.from_profile_points(
+            np.stack([rl, 0 * rl, 0 * rl], axis=1), n=int(n_theta)).with_normal_vector_going_down()
+    return cpt.FloatingBody(mesh=mesh, lid_mesh=lid_mesh,
+                            dofs=cpt.rigid_body_dofs(rotation_center=np.asarray(rotation_center, float)),
+                            name=name)
+
+
 def box_barge(length, beam, draft, *, panel_size=None, omega_max=None, panels_per_wavelength=8.0,
               bilge_radius=0.0, lid=True, rotation_center=(0.0, 0.0, 0.0), water_depth=np.inf,
               center_of_mass=None, mass=None):

@@ -7,11 +7,14 @@ hydrostatics when the body has a centre of mass), made reproducible:
 
 * wall-clock attributes (``creation_of_dataset``, ``start_of_computation``)
   are dropped;
-* finite-depth solves use Delhommeau's Green function with
-  ``finite_depth_prony_decomposition_method="fortran"``: Capytaine 3.0's
-  default ``"python"`` Prony fit randomises its sampling interval (an
-  unseeded ``numpy.random.default_rng``), so two identical finite-depth solves
-  differ in the last digits; Nemoh's Fortran fit is deterministic;
+* finite-depth solves use :class:`seaload.bem3d.green.FiniteDepthGreenFunction`
+  (exact Rankine panels plus the FinGreen3D wave part of Liu et al. 2018,
+  with Capytaine 3.0's swapped vertical arguments put right), valid and
+  deterministic from k d = 0.01 up; deep-water solves use Capytaine's
+  Delhommeau Green function, whose settings are fixed here
+  (``finite_depth_prony_decomposition_method="fortran"`` would be Nemoh's
+  deterministic fit; Capytaine's default ``"python"`` fit randomises its
+  sampling interval);
 * a fresh Green function per call, so no state is shared between calls;
 * attributes: seaload and Capytaine versions, panel counts and the
   parameters (strings and numbers only).
@@ -33,7 +36,9 @@ import capytaine as cpt
 
 from ..constants import DEFAULTS
 from ..waves import check_omega, check_water_depth, wavenumber
+from ._mesh import max_edge_length
 from .bodies import ResolutionWarning, max_panel_size
+from .green import FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
 
 LOG = logging.getLogger(__name__)
 
@@ -45,8 +50,13 @@ MIN_PANELS_PER_WAVELENGTH = 5.0
 #: Capytaine attrs that depend on the wall clock (dropped).
 WALL_CLOCK_ATTRS = ("creation_of_dataset", "start_of_computation", "end_of_computation")
 
-#: Delhommeau settings used by every solve of the workbook.
+#: Delhommeau settings used by every solve of the workbook (deep water, and the Rankine part in finite depth).
 GREEN_FUNCTION_SETTINGS = {"finite_depth_prony_decomposition_method": "fortran"}
+
+
+def make_green_function():
+    """The workbook's Green function: Delhommeau in deep water, :class:`FiniteDepthGreenFunction` in finite depth."""
+    return FiniteDepthGreenFunction(**GREEN_FUNCTION_SETTINGS)
 
 
 def make_solver(method="indirect"):
@@ -61,10 +71,11 @@ def make_solver(method="indirect"):
     Returns
     -------
     capytaine.BEMSolver
+        With :func:`make_green_function`'s Green function.
     """
     if method not in ("indirect", "direct"):
         raise ValueError(f"method must be 'indirect' or 'direct', got {method!r}")
-    return cpt.BEMSolver(green_function=cpt.Delhommeau(**GREEN_FUNCTION_SETTINGS), method=method)
+    return cpt.BEMSolver(green_function=make_green_function(), method=method)
 
 
 def _check_wave_direction(wave_direction):
@@ -77,11 +88,10 @@ def _check_wave_direction(wave_direction):
     return beta
 
 
-#: Smallest k d solved in finite depth.  Capytaine 3.0's Delhommeau finite-depth Green function is not valid
-#: below k d = 0.1 (its "python" Prony fit refuses it); the deterministic "fortran" fit used here returns
-#: erratic values there: measured on a 40 x 40 x 5 m box, heave added mass off by -150 % to +1300 % at
-#: k d = 0.1 and by 10-25 % (non-monotonic) up to k d = 0.12, smooth from 0.13 on.
-MIN_KD = 0.15
+#: Smallest k d solved in finite depth: the validated range of the finite-depth Green function
+#: (:data:`seaload.bem3d.green.MIN_KD_FINITE_DEPTH`; tests/test_bem3d_green.py).  Capytaine 3.0's own
+#: Delhommeau finite-depth Green function, used before, was erratic below k d ~ 0.13.
+MIN_KD = MIN_KD_FINITE_DEPTH
 
 
 def check_kd(omega, water_depth, g=DEFAULTS["g"]):
@@ -92,7 +102,8 @@ def check_kd(omega, water_depth, g=DEFAULTS["g"]):
     if np.any(kd < MIN_KD):
         low = float(np.asarray(omega)[kd < MIN_KD].max())
         raise ValueError(f"k d = {float(kd.min()):.3g} < {MIN_KD} at omega <= {low:.4g} rad/s in d = {water_depth:g} m: "
-                         "Capytaine's finite-depth Green function is unreliable there; raise the lowest frequency")
+                         "below the validated range of the finite-depth Green function (seaload.bem3d.green); "
+                         "raise the lowest frequency (the long-wave limits of seaload.bem3d.limits hold there)")
 
 
 @contextlib.contextmanager
@@ -137,9 +148,27 @@ def _check_inputs(body, omega, wave_direction, water_depth, rho, g):
     return omega, beta, water_depth
 
 
+#: Largest hull panel edge accepted without warning, in under-keel clearances (d - T): the flow through the
+#: gap under the hull needs panels no larger than the gap (the finite-depth tests use half of it at d/T = 1.2).
+MAX_PANEL_OVER_CLEARANCE = 1.0
+
+
 def warn_resolution(body, omega, water_depth, g):
-    """Warn (:class:`ResolutionWarning`, once, not also as a log record) when the mesh is too coarse for omega."""
+    """Warn (:class:`ResolutionWarning`, once, not also as a log record) when the mesh is too coarse.
+
+    Too coarse for omega: shortest wavelength below :data:`MIN_PANELS_PER_WAVELENGTH` largest panel edges.
+    Too coarse for the gap: in finite depth, largest hull panel edge above :data:`MAX_PANEL_OVER_CLEARANCE`
+    times the under-keel clearance d - T.
+    """
     h = max_panel_size(body)
+    if np.isfinite(water_depth):
+        clearance = water_depth - _draft(body)
+        h_hull = float(max_edge_length(body.mesh.merged()))
+        if h_hull > MAX_PANEL_OVER_CLEARANCE * clearance:
+            warnings.warn(f"largest hull panel edge {h_hull:.4g} m of {body.name} exceeds "
+                          f"{MAX_PANEL_OVER_CLEARANCE:g} x the under-keel clearance {clearance:.4g} m: the gap flow is "
+                          f"under-resolved; use panels <= {MAX_PANEL_OVER_CLEARANCE * clearance:.4g} m",
+                          ResolutionWarning, stacklevel=3)
     lam_min = 2 * np.pi / float(wavenumber(float(omega.max()), water_depth, g=g))
     if lam_min < MIN_PANELS_PER_WAVELENGTH * h:
         omega_lim = _omega_for_wavelength(MIN_PANELS_PER_WAVELENGTH * h, water_depth, g)
@@ -278,7 +307,7 @@ def solve_body(body, omega, wave_direction=0.0, *, water_depth=np.inf, rho=DEFAU
     provenance = {"solver": "seaload.bem3d.solve_body", "method": method, "body_name": str(body.name),
                   "nb_hull_panels": int(body.mesh.nb_faces), "nb_lid_panels": nb_lid,
                   "water_depth": water_depth, "rho": float(rho), "g": float(g),
-                  "green_function": dict(GREEN_FUNCTION_SETTINGS)}
+                  "green_function": str(solver.engine.green_function)}
     if parameters:
         provenance.update(parameters)
     ds = _finalize(ds, provenance)

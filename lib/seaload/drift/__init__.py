@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import capytaine as cpt
 
+from ..bem3d.solve import check_kd, make_solver
 from ..constants import DEFAULTS
 from ..motions import rao as _rao
 from .farfield import (
@@ -156,7 +157,8 @@ def solve_first_order(body, omega, wave_direction, *, water_depth=np.inf, rho=DE
     restrained : bool, default False
         Skip the radiation problems (fixed body).
     solver : capytaine.BEMSolver, optional
-        Default ``BEMSolver(method="indirect")`` (the sources are needed by the near field).
+        Default ``seaload.bem3d.make_solver("indirect")`` (the sources are needed by the near field; the
+        workbook's deterministic Green function, valid in finite depth from k d = 0.01).
 
     Returns
     -------
@@ -176,7 +178,8 @@ def solve_first_order(body, omega, wave_direction, *, water_depth=np.inf, rho=DE
     _check_body(body, water_depth)
     if not restrained and len(body.dofs) == 0:
         raise ValueError("a free body needs dofs (or pass restrained=True)")
-    solver = solver if solver is not None else cpt.BEMSolver(method="indirect")
+    check_kd(omega, water_depth, g)
+    solver = solver if solver is not None else make_solver("indirect")
     depth_kw = {} if not np.isfinite(water_depth) else {"water_depth": water_depth}
     t0 = time.perf_counter()
     diffraction, radiation, wavenumber, flat = [], [], [], []

@@ -1,0 +1,309 @@
+"""Finite-depth free-surface Green function for Capytaine, valid down to k d = 0.01.
+
+:class:`FiniteDepthGreenFunction` is handed to ``capytaine.BEMSolver`` in place
+of Capytaine's ``Delhommeau`` for every finite-depth solve of the workbook.
+It splits the finite-depth Green function as HAMS does (Liu et al. 2018),
+
+.. math::  G(x, \\xi) = \\frac{1}{r} + \\frac{1}{r'} + G_w(R, z, \\zeta),
+
+with r = |x - ξ|, r' the distance to the image of ξ above the free surface,
+R the horizontal distance:
+
+* ``1/r + 1/r'``: integrated exactly over each panel by Capytaine's Rankine
+  routines (Capytaine's deep-water ``Delhommeau`` at zero wavenumber is
+  exactly this sum, with the ``I/2`` jump of the double layer);
+* ``G_w`` and its gradient: the FinGreen3D kernel of Liu et al. (John's
+  eigenfunction series, Pidcock's and Linton's representations near R = 0),
+  which ships compiled inside Capytaine 3.0 (``fingreen3d_routine``), called
+  here point by point from numba, integrated by 2 x 2 Gauss-Legendre points on
+  the panels near the collocation point and by the centroid rule further away.
+
+Why not Capytaine's own routes (measured, Capytaine 3.0.0):
+
+* ``Delhommeau`` in finite depth fits the wave part with exponentials (Prony);
+  below k d ~ 0.13 the deterministic Fortran fit is erratic (heave added mass
+  of a 60 x 40 x 5.4 m barge in 10 m: -7.65, 14.4, 17.3, 10.6 rho V at
+  k d = 0.05, 0.08, 0.10, 0.15) and the Python fit refuses k d < 0.1.
+* ``FinGreen3D`` (the HAMS kernel, used here) is wrapped with the vertical
+  coordinates swapped: ``integral_of_wave_part_fingreen3D`` in
+  ``Green_wave.f90`` calls ``fingreen3d_routine(r, xi_z, x_z, ...)`` when the
+  derivative with respect to the *first* variable (field point, adjoint double
+  layer, indirect method) is wanted and ``(r, x_z, xi_z, ...)`` for the second
+  (direct method), while the routine differentiates with respect to its
+  second argument ``ZF`` (the field point).  G is symmetric in z and zeta, so
+  the potential is right, but the wave part of dG/dz is taken at the mirrored
+  point in both methods; on a 200 x 20 x 5 m barge in 10 m at k d = 0.6 the
+  heave added mass per metre came out 20-25 % below the 2D eigenfunction
+  value.  This module calls the routine with the arguments in their documented
+  order (tests/test_bem3d_green.py checks dG/dz against finite differences
+  of G and against an independent quadrature of John's integral).
+
+References
+----------
+John, F. (1950) On the motion of floating bodies II. Comm. Pure Appl. Math. 3, 45-101.
+Liu, Y., Yoshida, S., Hu, C., Sueyoshi, M., Sun, L., Gao, J., Cong, P. & He, G. (2018)
+A reliable open-source package for performance evaluation of floating renewable energy
+systems in coastal and offshore regions. Energy Convers. Manag. 174, 516-536.
+Linton, C. M. (1999) Rapidly convergent representations for Green's functions for
+Laplace's equation. Proc. R. Soc. A 455, 1767-1797.
+"""
+
+import ctypes
+from importlib import import_module
+
+import numba
+import numpy as np
+import capytaine as cpt
+from capytaine.green_functions.abstract_green_function import AbstractGreenFunction
+
+from ..waves import evanescent_wavenumbers
+
+__all__ = ["FiniteDepthGreenFunction", "wave_part", "MIN_KD_FINITE_DEPTH", "NB_DISPERSION_ROOTS"]
+
+#: Roots of the dispersion relation passed to the kernel (the propagating one and the evanescent ones),
+#: as Capytaine's FinGreen3D wrapper passes; the series routines stop far earlier once converged.
+NB_DISPERSION_ROOTS = 200
+
+#: Smallest k d accepted: the validated range of tests/test_bem3d_finite_depth.py.
+MIN_KD_FINITE_DEPTH = 0.01
+
+#: From this k d up, finite depth is handed to Capytaine's Delhommeau (Prony fit of the wave part): there the
+#: two agree to 0.1 % on the truncated cylinder (tests/test_bem3d_green.py, 0.5 % asserted for k d >= 0.5),
+#: Delhommeau is 2-4 x faster, and at large k d more accurate (it meets the deep-water solve to 1e-4 at
+#: k d = 13.6, the FinGreen3D route to 0.2-0.5 %).
+KD_SWITCH = 1.0
+
+#: Panels whose centre is closer than this many panel radii to the collocation point are integrated with
+#: 2 x 2 Gauss points, the others with the centroid rule (the wave part is smooth there).
+NEAR_FIELD_RADII = 4.0
+
+#: Smallest R / d handed to the kernel (the lower end of its Pidcock range, just above 5e-4).
+LINTON_CLAMP = 5.0001e-4
+
+_FORTRAN = import_module("capytaine.green_functions.Delhommeau_float64")
+_LIB = ctypes.CDLL(_FORTRAN.__file__)
+_ROUTINE = _LIB.__fingreen3d_module_MOD_fingreen3d_routine
+_ROUTINE.restype = None
+_ROUTINE.argtypes = [ctypes.c_void_p] * 8  # RR, ZF, ZP, V, WVN(NK), NK, H, GRN(3): Fortran, all by reference
+
+
+
+@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+def _kernel(scalars, roots, nk, grn, r, zf, zp):
+    """One call of ``fingreen3d_routine(RR, ZF, ZP, V, WVN, NK, H, GRN)`` in units of the depth.
+
+    ``scalars = [RR, ZF, ZP, V d, 1, d]`` and ``roots`` are the dispersion roots times d: the routine's series
+    stop at an absolute 1e-6, which in units of d is a relative 1e-6 of 1/d whatever the depth (in metres it
+    would be 1.5 % of the derivative scale 1/d^2 at d = 121.5 m).  Below R = :data:`LINTON_CLAMP` d the
+    routine switches to Linton's representation, which violates the free-surface condition (dG/dz - nu G =
+    -2.5e-3 / m^2 instead of 0 at z = 0, zeta = -0.37 d, k d = 0.01, d = 10 m; tests/test_bem3d_green.py);
+    G_w is an even, smooth function of R there, so it is evaluated at R = LINTON_CLAMP d instead (an
+    O((R/d)^2) = 2.5e-7 change) and dG/dR scaled by R / (LINTON_CLAMP d).
+    """
+    d = scalars[5]
+    r_nd = max(r / d, LINTON_CLAMP)
+    scalars[0] = r_nd
+    scalars[1] = zf / d
+    scalars[2] = zp / d
+    _ROUTINE(scalars[0:].ctypes.data, scalars[1:].ctypes.data, scalars[2:].ctypes.data, scalars[3:].ctypes.data,
+             roots.ctypes.data, nk.ctypes.data, scalars[4:].ctypes.data, grn.ctypes.data)
+    grn[0] = grn[0] / d
+    grn[1] = grn[1] / (d * d) * min(1.0, (r / d) / r_nd)
+    grn[2] = grn[2] / (d * d)
+
+
+def _kernel_inputs(wavenumber, water_depth):
+    """The scratch ``scalars`` and the dimensionless roots of :func:`_kernel` for one frequency and depth."""
+    d = float(water_depth)
+    nu = wavenumber * np.tanh(wavenumber * d)
+    return np.array([0.0, 0.0, 0.0, nu * d, 1.0, d]), dispersion_roots(wavenumber, d) * d
+
+
+@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+def _wave_part_points(r, zf, zp, scalars, roots):
+    n = r.size
+    out = np.empty((n, 3), np.complex128)
+    nk = np.array([roots.size], np.int32)
+    grn = np.empty(3, np.complex128)
+    for i in range(n):
+        _kernel(scalars, roots, nk, grn, r[i], zf[i], zp[i])
+        out[i, 0] = grn[0]
+        out[i, 1] = grn[1]
+        out[i, 2] = grn[2]
+    return out
+
+
+def dispersion_roots(wavenumber, water_depth, n=NB_DISPERSION_ROOTS):
+    """The propagating wavenumber k and the first ``n - 1`` evanescent ones, rad/m (the kernel's ``WVN``)."""
+    nu = wavenumber * np.tanh(wavenumber * water_depth)  # omega^2 / g
+    ev = evanescent_wavenumbers(np.sqrt(nu), water_depth, n - 1, g=1.0)
+    return np.concatenate([[wavenumber], ev])
+
+
+def wave_part(r, z, zeta, wavenumber, water_depth):
+    """Wave part G_w = G - 1/r - 1/r' of the finite-depth Green function, and its derivatives.
+
+    Parameters
+    ----------
+    r : array_like
+        Horizontal distance R between field and source points, m, >= 0.
+    z, zeta : array_like
+        Vertical coordinates of the field and source points, m, in [-water_depth, 0].
+    wavenumber : float
+        Propagating wavenumber k, rad/m, > 0 (omega^2 = g k tanh k d).
+    water_depth : float
+        d, m, finite.
+
+    Returns
+    -------
+    G, dG_dR, dG_dz : numpy.ndarray (complex)
+        G_w in 1/m, its derivatives with respect to R and to the *field* point's z, 1/m^2; time factor
+        exp(-i omega t), G ~ 1/r near the source (so Capytaine's matrices carry -1/(4 pi) G).
+    """
+    r, z, zeta = np.broadcast_arrays(*(np.asarray(a, float) for a in (r, z, zeta)))
+    shape = r.shape
+    scalars, roots = _kernel_inputs(float(wavenumber), water_depth)
+    out = _wave_part_points(r.ravel().copy(), z.ravel().copy(), zeta.ravel().copy(), scalars, roots)
+    return tuple(out[:, i].reshape(shape) for i in range(3))
+
+
+@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radii, areas, scalars, roots,
+                   adjoint, early, near):
+    """-1/(4 pi) times the panel integrals of G_w and of its gradient (Capytaine's S and K conventions).
+
+    Panels within ``near`` radii of the collocation point: 2 x 2 Gauss points; the others: centroid rule.
+    """
+    n_i = points.shape[0]
+    n_j = centers.shape[0]
+    n_q = quad_points.shape[1]
+    S = np.zeros((n_i, n_j), np.complex128)
+    if early:
+        K = np.zeros((1, n_i, n_j), np.complex128)
+    else:
+        K = np.zeros((3, n_i, n_j), np.complex128)
+    nk = np.array([roots.size], np.int32)
+    grn = np.empty(3, np.complex128)
+    c = -1.0 / (4.0 * np.pi)
+    for j in range(n_j):
+        for i in range(n_i):
+            x0 = points[i, 0]
+            x1 = points[i, 1]
+            x2 = points[i, 2]
+            dist = np.sqrt((x0 - centers[j, 0]) ** 2 + (x1 - centers[j, 1]) ** 2 + (x2 - centers[j, 2]) ** 2)
+            nq = n_q if dist < near * radii[j] else 1
+            g = 0j
+            g0 = 0j
+            g1 = 0j
+            g2 = 0j
+            for q in range(nq):
+                if nq == 1:
+                    xi0 = centers[j, 0]
+                    xi1 = centers[j, 1]
+                    xi2 = centers[j, 2]
+                    w = areas[j]
+                else:
+                    xi0 = quad_points[j, q, 0]
+                    xi1 = quad_points[j, q, 1]
+                    xi2 = quad_points[j, q, 2]
+                    w = quad_weights[j, q]
+                dx0 = x0 - xi0
+                dx1 = x1 - xi1
+                rh = np.sqrt(dx0 * dx0 + dx1 * dx1)
+                if adjoint:
+                    # gradient with respect to the field point x: ZF = z, ZP = zeta
+                    _kernel(scalars, roots, nk, grn, rh, x2, xi2)
+                    sgn = 1.0
+                else:
+                    # gradient with respect to the source point xi: the routine differentiates with respect to
+                    # its ZF argument and G is symmetric in (z, zeta), so call it with ZF = zeta, ZP = z
+                    _kernel(scalars, roots, nk, grn, rh, xi2, x2)
+                    sgn = -1.0
+                g += w * grn[0]
+                if rh > 1e-12:
+                    g0 += w * grn[1] * sgn * dx0 / rh
+                    g1 += w * grn[1] * sgn * dx1 / rh
+                g2 += w * grn[2]
+            S[i, j] = c * g
+            if early:
+                if adjoint:
+                    K[0, i, j] = c * (dot_normals[i, 0] * g0 + dot_normals[i, 1] * g1 + dot_normals[i, 2] * g2)
+                else:
+                    K[0, i, j] = c * (dot_normals[j, 0] * g0 + dot_normals[j, 1] * g1 + dot_normals[j, 2] * g2)
+            else:
+                K[0, i, j] = c * g0
+                K[1, i, j] = c * g1
+                K[2, i, j] = c * g2
+    return S, K
+
+
+class FiniteDepthGreenFunction(AbstractGreenFunction):
+    """Capytaine Green function: exact Rankine panels plus the FinGreen3D wave part, called rightly.
+
+    Deep water (``water_depth = inf``) and finite depth with k d >= ``kd_switch`` are delegated to Capytaine's
+    ``Delhommeau`` with the given settings, so one solver object serves every depth and frequency.
+
+    Parameters
+    ----------
+    kd_switch : float, default :data:`KD_SWITCH`
+        k d from which Delhommeau's finite-depth Green function is used (``np.inf``: never).
+    near_field_radii : float, default :data:`NEAR_FIELD_RADII`
+        Panels closer than this many panel radii to a collocation point get 2 x 2 Gauss points for the wave
+        part; ``np.inf`` integrates every panel with 2 x 2 points.
+    **delhommeau_settings
+        Passed to ``capytaine.Delhommeau`` (deep water and the Rankine part).
+    """
+
+    floating_point_precision = "float64"
+
+    def __init__(self, *, kd_switch=KD_SWITCH, near_field_radii=NEAR_FIELD_RADII, **delhommeau_settings):
+        self.kd_switch = float(kd_switch)
+        self.near_field_radii = float(near_field_radii)
+        self.delhommeau = cpt.Delhommeau(**delhommeau_settings)
+        self.exportable_settings = {
+            **self.delhommeau.exportable_settings,
+            "green_function": "seaload.FiniteDepthGreenFunction",
+            "finite_depth_kernel": "FinGreen3D (Liu et al. 2018), argument order corrected",
+            "finite_depth_quadrature": f"Gauss-Legendre 2x2 within {self.near_field_radii:g} panel radii",
+            "finite_depth_kd_switch_to_delhommeau": self.kd_switch,
+            "nb_dispersion_roots": NB_DISPERSION_ROOTS,
+        }
+
+    def __str__(self):
+        return f"FiniteDepthGreenFunction(kd_switch={self.kd_switch:g}, near_field_radii={self.near_field_radii:g})"
+
+    __repr__ = __str__
+
+    def _repr_pretty_(self, p, cycle):
+        p.text(str(self))
+
+    def evaluate(self, mesh1, mesh2, *, free_surface=0.0, water_depth=np.inf, wavenumber=1.0,
+                 adjoint_double_layer=True, early_dot_product=True, diagonal_term_in_double_layer=True):
+        """Capytaine's ``evaluate`` interface: the matrices S and K (or D) between ``mesh1`` and ``mesh2``."""
+        kwargs = dict(adjoint_double_layer=adjoint_double_layer, early_dot_product=early_dot_product,
+                      diagonal_term_in_double_layer=diagonal_term_in_double_layer)
+        if not np.isfinite(water_depth) or free_surface == np.inf or float(wavenumber) * water_depth >= self.kd_switch:
+            return self.delhommeau.evaluate(mesh1, mesh2, free_surface=free_surface, water_depth=water_depth,
+                                            wavenumber=wavenumber, **kwargs)
+        if free_surface != 0.0:
+            raise NotImplementedError("FiniteDepthGreenFunction needs the free surface at z = 0")
+        k = float(wavenumber)
+        if not (0.0 < k < np.inf):
+            raise NotImplementedError("FiniteDepthGreenFunction needs 0 < wavenumber < inf in finite depth")
+        # 1/r + 1/r', exactly integrated, with the I/2 jump: Delhommeau at zero wavenumber in deep water
+        S, K = self.delhommeau.evaluate(mesh1, mesh2, free_surface=0.0, water_depth=np.inf, wavenumber=0.0,
+                                        **kwargs)
+        points, dot_normals = self._get_colocation_points_and_normals(mesh1, mesh2, adjoint_double_layer)
+        quad_points, quad_weights = mesh2.with_quadrature("Gauss-Legendre 2").quadrature_points
+        scalars, roots = _kernel_inputs(k, water_depth)
+        Sw, Kw = _wave_matrices(np.ascontiguousarray(points, float), np.ascontiguousarray(dot_normals, float),
+                                np.ascontiguousarray(quad_points), np.ascontiguousarray(quad_weights),
+                                np.ascontiguousarray(mesh2.faces_centers), np.ascontiguousarray(mesh2.faces_radiuses),
+                                np.ascontiguousarray(mesh2.faces_areas), scalars, roots,
+                                bool(adjoint_double_layer), bool(early_dot_product), self.near_field_radii)
+        S = S + Sw
+        if early_dot_product:
+            K = K + Kw[0]
+        else:
+            K = K + Kw
+        return S, K
