@@ -72,10 +72,10 @@ def test_wave_part_satisfies_free_surface_and_bottom_conditions(kd, r_over_d):
     r = np.hypot(R, zeta)
     # on z = 0 the Rankine pair 1/r + 1/r' has zero z-derivative and equals 2/r
     scale = max(abs(dGw), nu * (2 / r + abs(Gw)), 1.0 / DEPTH**2)
-    # Pidcock's representation (R/d < 0.05, and below 5e-4 where seaload clamps R to it) is the least
-    # accurate: measured 2.4e-4 of the scale at R/d = 2e-4 and 0.01, against < 1e-6 in the eigenfunction
-    # ranges; a constant-panel BEM's own error is >= 1e-3, so 5e-4 of the kernel scale is harmless there
-    tol = 5e-4 if r_over_d < 0.05 else 1e-5
+    # below R/d = 0.05 FinGreen3D's Pidcock representation (clamped below 5e-4) is used: measured 2.4e-4 of
+    # the scale at R/d = 2e-4 and 0.01, harmless against a constant-panel BEM's own error (>= 1e-3); from
+    # 0.05 up seaload sums John's series to exp(-40): round-off (the oracle test measures <= 1.2e-12)
+    tol = 5e-4 if r_over_d < 0.05 else 1e-10
     assert abs(dGw - nu * (2.0 / r + Gw)) <= tol * scale
     Gw, _, dGw = wave_part(R, -DEPTH, zeta, k, DEPTH)
     r, rp = np.hypot(R, -DEPTH - zeta), np.hypot(R, -DEPTH + zeta)

@@ -27,13 +27,18 @@ and an absolute error eps/h changes a panel's wave-part influence coefficient by
 most eps times its Rankine part (>= area/h for panels within ~h).  Constant-panel BEM tolerates
 ~1e-4 of such kernel error (BEM_TOL).
 
-Measured maxima over the grid (Capytaine 3.0.0), G_w / dG_w/dR / dG_w/dz:
+Measured maxima over the grid, G_w / dG_w/dR / dG_w/dz (the ranges are named after FinGreen3D's routines):
 
     branch (R/h)              all heights               surface / mixed / interior: see MEASURED
-    linton  [0, 5e-4)         5.0e-3 / 3.9e+1 / 1.2e-2
-    pidcock [5e-4, 0.05)      4.7e-3 / 3.1e+1 / 1.3e-1
-    eigene  [0.05, 0.5)       8.6e-2 / 2.6e+0 / 2.5e-2
-    eigen   [0.5, inf)        3.8e-4 / 4.5e-2 / 1.3e-2
+    linton  [0, 5e-4)         5.0e-3 / 3.9e+1 / 1.2e-2  FinGreen3D (seaload clamps R to 5e-4 h)
+    pidcock [5e-4, 0.05)      4.7e-3 / 3.1e+1 / 1.3e-1  FinGreen3D
+    eigene  [0.05, 0.5)       8.6e-2 / 2.6e+0 / 2.5e-2  FinGreen3D; seaload's own series: 1.2e-12
+    eigen   [0.5, inf)        3.8e-4 / 4.5e-2 / 1.3e-2  FinGreen3D; seaload's own series: 4.9e-13
+
+Below R/h = 0.05 the errors are where both points are at one height (z = zeta), which in a panel method
+means neighbouring panels at one depth closer than 0.05 d (the vertically aligned pairs of walls and lid
+over bottom are "mixed" and accurate); the BEM-level checks (tests/test_bem3d_finite_depth.py) stay within
+0.7 % of the cylinder oracle with such pairs present.
 
 Per branch and height class (MEASURED below), those above BEM_TOL are strict xfails carrying the
 numbers, the others are asserted with the tolerance in TOLERANCE (the measured maximum rounded up by
@@ -77,6 +82,8 @@ BEM_TOL = 1e-4
 #: * linton / pidcock "interior" (z = zeta, R < ~0.005 h): G_w off by up to 1.6e-3 at kd = 3 (2e-4 at
 #:   kd = 1); dG/dR again linear in R with a wrong slope (kd = 1, z = zeta = -h/2: kernel dG/dR / R =
 #:   +1.0 /m^3, oracle -0.0022), up to 11 x 1/h^2.
+#: The two findings below were FinGreen3D's own series routines, which seaload has replaced from R/h = 0.05
+#: up by its own summation of John's series (measured now: <= 1.2e-12 everywhere there):
 #: * eigene "interior" and "mixed" (R/h in [0.05, 0.1]): the series (50 terms at R/h = 0.05, converging like
 #:   exp(-m pi R/h)) with its epsilon extrapolation is erratic (z = zeta = -0.95 h, R/h = 0.051, kd = 0.01:
 #:   G_w 1.47 instead of 1.62, 9e-2; dG/dR +0.66 instead of -0.36; z = zeta = -0.45 h: 7e-3 / 7); worst
@@ -94,12 +101,13 @@ MEASURED = {
     ("pidcock", "surface"): (4.7e-3, 3.1e1, 1.3e-1),
     ("pidcock", "mixed"): (2.4e-6, 3.0e-6, 8.6e-5),
     ("pidcock", "interior"): (1.6e-3, 1.1e1, 1.5e-7),
-    ("eigene", "surface"): (5.7e-8, 8.9e-6, 1.5e-5),
-    ("eigene", "mixed"): (2.1e-5, 3.3e-2, 2.5e-2),
-    ("eigene", "interior"): (8.6e-2, 2.6e0, 7.3e-3),
-    ("eigen", "surface"): (3.4e-8, 5.0e-6, 1.6e-6),
-    ("eigen", "mixed"): (3.6e-4, 4.1e-2, 1.3e-2),
-    ("eigen", "interior"): (3.8e-4, 4.5e-2, 2.2e-7),
+    # R/h >= 0.05: seaload's own eigenfunction series (seaload.bem3d.green._series), no longer FinGreen3D's
+    ("eigene", "surface"): (6.9e-15, 1.2e-12, 9.7e-13),
+    ("eigene", "mixed"): (2.3e-13, 2.5e-13, 2.7e-13),
+    ("eigene", "interior"): (1.3e-13, 2.0e-13, 3.3e-13),
+    ("eigen", "surface"): (1.6e-15, 5.4e-15, 6.5e-15),
+    ("eigen", "mixed"): (4.1e-13, 4.9e-13, 1.8e-13),
+    ("eigen", "interior"): (2.8e-13, 2.2e-13, 2.6e-13),
 }
 #: asserted tolerance where the measured maximum is within BEM_TOL (about 2-5x the measured value, so a
 #: regression shows; the dG/dz of the mixed cases at R/h < 0.05, 8.6e-5, is kept at BEM_TOL itself)
@@ -108,10 +116,13 @@ TOLERANCE = {
     ("linton", "interior"): (None, None, BEM_TOL),
     ("pidcock", "mixed"): (1e-5, 1e-5, BEM_TOL),
     ("pidcock", "interior"): (None, None, 1e-6),
-    ("eigene", "surface"): (2e-7, 3e-5, 5e-5),
-    ("eigene", "mixed"): (5e-5, None, None),
-    ("eigen", "surface"): (1e-7, 2e-5, 5e-6),
-    ("eigen", "interior"): (None, None, 1e-6),
+    # the series is summed to exp(-40) and the oracle is good to ~1e-12: 1e-10 shows any regression
+    ("eigene", "surface"): (1e-10, 1e-10, 1e-10),
+    ("eigene", "mixed"): (1e-10, 1e-10, 1e-10),
+    ("eigene", "interior"): (1e-10, 1e-10, 1e-10),
+    ("eigen", "surface"): (1e-10, 1e-10, 1e-10),
+    ("eigen", "mixed"): (1e-10, 1e-10, 1e-10),
+    ("eigen", "interior"): (1e-10, 1e-10, 1e-10),
 }
 
 
@@ -312,7 +323,9 @@ def test_wave_part_against_oracle(grid_errors, branch, cls, quantity, tol):
 def test_measured_table_is_current(grid_errors):
     """MEASURED (the xfail reasons, the report) is what the grid gives, to within 30 %."""
     for key, measured in MEASURED.items():
-        np.testing.assert_allclose(grid_errors[key].max(axis=0), measured, rtol=0.3)
+        got = grid_errors[key].max(axis=0)
+        big = np.asarray(measured) > BEM_TOL   # round-off-level entries are bounded by TOLERANCE instead
+        np.testing.assert_allclose(got[big], np.asarray(measured)[big], rtol=0.3)
 
 
 def test_wave_part_imaginary_part():

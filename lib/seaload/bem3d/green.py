@@ -11,7 +11,9 @@ R the horizontal distance:
 
 * ``1/r + 1/r'``: integrated exactly over each panel by Capytaine's Rankine
   routines (Capytaine's deep-water ``Delhommeau`` at zero wavenumber is
-  exactly this sum, with the ``I/2`` jump of the double layer);
+  exactly this sum, with the ``I/2`` jump of the double layer), and so is the
+  sea-floor image ``1/r_b`` (taken out of ``G_w``), which is nearly singular
+  for panels close to the bottom;
 * ``G_w`` and its gradient: the FinGreen3D kernel of Liu et al. (John's
   eigenfunction series, Pidcock's and Linton's representations near R = 0),
   which ships compiled inside Capytaine 3.0 (``fingreen3d_routine``), called
@@ -53,6 +55,7 @@ from importlib import import_module
 
 import numba
 import numpy as np
+from numba.extending import get_cython_function_address
 import capytaine as cpt
 from capytaine.green_functions.abstract_green_function import AbstractGreenFunction
 
@@ -88,6 +91,69 @@ _ROUTINE.argtypes = [ctypes.c_void_p] * 8  # RR, ZF, ZP, V, WVN(NK), NK, H, GRN(
 
 
 
+def _cython_special(name, nargs=1):
+    """A scipy.special scalar function (double -> double) callable from numba (scipy's cython_special)."""
+    addr = get_cython_function_address("scipy.special.cython_special", name)
+    return ctypes.CFUNCTYPE(ctypes.c_double, *([ctypes.c_double] * nargs))(addr)
+
+
+_J0, _J1, _Y0, _Y1 = (_cython_special(n) for n in ("j0", "j1", "y0", "y1"))
+_K0E, _K1E = (_cython_special(n) for n in ("k0e", "k1e"))
+
+#: From this R / d up, G_w is John's eigenfunction series summed here (its terms decay like exp(-k_m R), the
+#: sum stops at k_m R > :data:`SERIES_CUTOFF`); below, the FinGreen3D kernel's small-R representations.  The
+#: kernel's own series routines are not used: the 'EIGENE' one (0.05 <= R/d < 0.5) returned G_w 10 % off at
+#: mid-depth and the 'EIGEN' one (R/d >= 0.5) stops after two modes when one of them vanishes at z = -d/2
+#: (tests/test_oracle_john_green.py).
+R_SERIES = 0.05
+SERIES_CUTOFF = 40.0
+#: Evanescent roots available to the series: enough for k_m R = SERIES_CUTOFF at R = R_SERIES d.
+NB_SERIES_ROOTS = int(np.ceil(SERIES_CUTOFF / (np.pi * R_SERIES))) + 2
+
+
+@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+def _series(grn, r, zf, zp, roots):
+    """John's (1950) eigenfunction series for G_w, dG_w/dR, dG_w/dz, in units of the depth (d = 1).
+
+    G = (pi / N0) cosh k(z+1) cosh k(zeta+1) (i J0(kR) - Y0(kR))
+        + sum_m 4 / (1 + sin(2 k_m) / (2 k_m)) K0(k_m R) cos k_m(z+1) cos k_m(zeta+1),
+    N0 = (1 + sinh(2k) / (2k)) / 2; G_w = G - 1/r - 1/r' (the form FinGreen3D returns, Liu et al. 2018).
+    """
+    k = roots[0]
+    n0 = 0.5 * (1.0 + np.sinh(2.0 * k) / (2.0 * k))
+    cz = np.cosh(k * (zf + 1.0))
+    sz = np.sinh(k * (zf + 1.0))
+    cp = np.cosh(k * (zp + 1.0))
+    kr = k * r
+    h0 = 1j * _J0(kr) - _Y0(kr)
+    h1 = 1j * _J1(kr) - _Y1(kr)
+    a = np.pi / n0
+    g = a * cz * cp * h0
+    gr = -k * a * cz * cp * h1
+    gz = k * a * sz * cp * h0
+    for m in range(1, roots.size):
+        km = roots[m]
+        x = km * r
+        if x > SERIES_CUTOFF:
+            break
+        pm = 4.0 / (1.0 + np.sin(2.0 * km) / (2.0 * km))
+        e = np.exp(-x)
+        k0 = _K0E(x) * e
+        k1 = _K1E(x) * e
+        cf = np.cos(km * (zf + 1.0))
+        cpm = np.cos(km * (zp + 1.0))
+        g += pm * k0 * cf * cpm
+        gr -= pm * km * k1 * cf * cpm
+        gz -= pm * km * k0 * np.sin(km * (zf + 1.0)) * cpm
+    d1 = zf - zp
+    d2 = zf + zp
+    r1 = np.sqrt(r * r + d1 * d1)
+    r2 = np.sqrt(r * r + d2 * d2)
+    grn[0] = g - 1.0 / r1 - 1.0 / r2
+    grn[1] = gr + r / r1**3 + r / r2**3
+    grn[2] = gz + d1 / r1**3 + d2 / r2**3
+
+
 @numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
 def _kernel(scalars, roots, nk, grn, r, zf, zp):
     """One call of ``fingreen3d_routine(RR, ZF, ZP, V, WVN, NK, H, GRN)`` in units of the depth.
@@ -102,11 +168,15 @@ def _kernel(scalars, roots, nk, grn, r, zf, zp):
     """
     d = scalars[5]
     r_nd = max(r / d, LINTON_CLAMP)
-    scalars[0] = r_nd
-    scalars[1] = zf / d
-    scalars[2] = zp / d
-    _ROUTINE(scalars[0:].ctypes.data, scalars[1:].ctypes.data, scalars[2:].ctypes.data, scalars[3:].ctypes.data,
-             roots.ctypes.data, nk.ctypes.data, scalars[4:].ctypes.data, grn.ctypes.data)
+    if r_nd >= R_SERIES:
+        _series(grn, r_nd, zf / d, zp / d, roots)
+    else:
+        scalars[0] = r_nd
+        scalars[1] = zf / d
+        scalars[2] = zp / d
+        _ROUTINE(scalars[0:].ctypes.data, scalars[1:].ctypes.data, scalars[2:].ctypes.data,
+                 scalars[3:].ctypes.data, roots.ctypes.data, nk.ctypes.data, scalars[4:].ctypes.data,
+                 grn.ctypes.data)
     grn[0] = grn[0] / d
     grn[1] = grn[1] / (d * d) * min(1.0, (r / d) / r_nd)
     grn[2] = grn[2] / (d * d)
@@ -116,14 +186,15 @@ def _kernel_inputs(wavenumber, water_depth):
     """The scratch ``scalars`` and the dimensionless roots of :func:`_kernel` for one frequency and depth."""
     d = float(water_depth)
     nu = wavenumber * np.tanh(wavenumber * d)
-    return np.array([0.0, 0.0, 0.0, nu * d, 1.0, d]), dispersion_roots(wavenumber, d) * d
+    n = max(NB_DISPERSION_ROOTS, NB_SERIES_ROOTS)
+    return np.array([0.0, 0.0, 0.0, nu * d, 1.0, d]), dispersion_roots(wavenumber, d, n) * d
 
 
 @numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
 def _wave_part_points(r, zf, zp, scalars, roots):
     n = r.size
     out = np.empty((n, 3), np.complex128)
-    nk = np.array([roots.size], np.int32)
+    nk = np.array([min(roots.size, NB_DISPERSION_ROOTS)], np.int32)
     grn = np.empty(3, np.complex128)
     for i in range(n):
         _kernel(scalars, roots, nk, grn, r[i], zf[i], zp[i])
@@ -182,9 +253,14 @@ def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radi
         K = np.zeros((1, n_i, n_j), np.complex128)
     else:
         K = np.zeros((3, n_i, n_j), np.complex128)
-    nk = np.array([roots.size], np.int32)
+    nk = np.array([min(roots.size, NB_DISPERSION_ROOTS)], np.int32)
     grn = np.empty(3, np.complex128)
     c = -1.0 / (4.0 * np.pi)
+    depth = scalars[5]
+    vertical = LINTON_CLAMP * scalars[5]   # R below which the kernel is evaluated at this R (see _kernel)
+    aligned = dict()
+    aligned[(0.0, 1.0)] = (0j, 0j, 0j)    # typed by its first entry; (z, zeta) = (0, 1) never occurs
+    del aligned[(0.0, 1.0)]
     for j in range(n_j):
         for i in range(n_i):
             x0 = points[i, 0]
@@ -210,20 +286,35 @@ def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radi
                 dx0 = x0 - xi0
                 dx1 = x1 - xi1
                 rh = np.sqrt(dx0 * dx0 + dx1 * dx1)
-                if adjoint:
-                    # gradient with respect to the field point x: ZF = z, ZP = zeta
-                    _kernel(scalars, roots, nk, grn, rh, x2, xi2)
-                    sgn = 1.0
+                # gradient with respect to the field point x (adjoint): ZF = z, ZP = zeta; with respect to the
+                # source point xi (direct): the routine differentiates with respect to its ZF argument and G is
+                # symmetric in (z, zeta), so ZF = zeta, ZP = z
+                zf, zp, sgn = (x2, xi2, 1.0) if adjoint else (xi2, x2, -1.0)
+                if rh < vertical:
+                    # vertically aligned points (panel columns of walls, lid over bottom): G_w depends on
+                    # (z, zeta) only there, and such pairs repeat: evaluate each once (the costly Pidcock range)
+                    key = (zf, zp)
+                    if key in aligned:
+                        value = aligned[key]
+                        grn[0] = value[0]
+                        grn[1] = value[1] * (rh / vertical)
+                        grn[2] = value[2]
+                    else:
+                        _kernel(scalars, roots, nk, grn, vertical, zf, zp)
+                        aligned[key] = (grn[0], grn[1], grn[2])
+                        grn[1] = grn[1] * (rh / vertical)
                 else:
-                    # gradient with respect to the source point xi: the routine differentiates with respect to
-                    # its ZF argument and G is symmetric in (z, zeta), so call it with ZF = zeta, ZP = z
-                    _kernel(scalars, roots, nk, grn, rh, xi2, x2)
-                    sgn = -1.0
-                g += w * grn[0]
+                    _kernel(scalars, roots, nk, grn, rh, zf, zp)
+                # the sea-floor image 1/r_b of the source, r_b^2 = R^2 + (z + zeta + 2d)^2, is integrated exactly
+                # with the Rankine panels (FiniteDepthGreenFunction.evaluate): take it out of G_w here
+                sb = zf + zp + 2.0 * depth
+                rb = np.sqrt(rh * rh + sb * sb)
+                g += w * (grn[0] - 1.0 / rb)
+                dgr = grn[1] + rh / rb**3
                 if rh > 1e-12:
-                    g0 += w * grn[1] * sgn * dx0 / rh
-                    g1 += w * grn[1] * sgn * dx1 / rh
-                g2 += w * grn[2]
+                    g0 += w * dgr * sgn * dx0 / rh
+                    g1 += w * dgr * sgn * dx1 / rh
+                g2 += w * (grn[2] + sb / rb**3)
             S[i, j] = c * g
             if early:
                 if adjoint:
@@ -235,6 +326,13 @@ def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radi
                 K[1, i, j] = c * g1
                 K[2, i, j] = c * g2
     return S, K
+
+
+def _bottom_image(mesh, water_depth):
+    """The mirror image of ``mesh`` in the sea floor z = -d, normals mirrored (faces reversed)."""
+    vertices = np.array(mesh.vertices, float)
+    vertices[:, 2] = -2.0 * water_depth - vertices[:, 2]
+    return cpt.Mesh(vertices, np.asarray(mesh.faces)[:, ::-1], auto_clean=False, auto_check=False)
 
 
 class FiniteDepthGreenFunction(AbstractGreenFunction):
@@ -293,6 +391,13 @@ class FiniteDepthGreenFunction(AbstractGreenFunction):
         # 1/r + 1/r', exactly integrated, with the I/2 jump: Delhommeau at zero wavenumber in deep water
         S, K = self.delhommeau.evaluate(mesh1, mesh2, free_surface=0.0, water_depth=np.inf, wavenumber=0.0,
                                         **kwargs)
+        # the sea-floor image 1/r_b, exactly integrated too: the Rankine kernel over the mirror image of mesh2
+        # in z = -d (near the sea floor, at small under-keel clearance, a quadrature of it is poor)
+        Sb, Kb = self.delhommeau.evaluate_rankine_only(
+            mesh1, _bottom_image(mesh2, float(water_depth)), adjoint_double_layer=adjoint_double_layer,
+            early_dot_product=early_dot_product, diagonal_term_in_double_layer=False)
+        S = S + Sb
+        K = K + Kb
         points, dot_normals = self._get_colocation_points_and_normals(mesh1, mesh2, adjoint_double_layer)
         quad_points, quad_weights = mesh2.with_quadrature("Gauss-Legendre 2").quadrature_points
         scalars, roots = _kernel_inputs(k, water_depth)
