@@ -42,7 +42,7 @@ from ..io import finalize_dataset
 from ..motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
 from ..waves import wavenumber
 from .bodies import box_barge
-from .solve import MIN_KD, check_kd, make_solver, solve_body
+from .solve import MAX_PANEL_OVER_CLEARANCE, MIN_KD, check_kd, make_solver, solve_body
 
 LOG = logging.getLogger(__name__)
 
@@ -266,7 +266,18 @@ def barge_body(barge, *, panel_size, water_depth=np.inf, symmetric=True):
     """
     if not float(water_depth) > barge.draft:
         raise ValueError(f"water_depth = {water_depth} m is not deeper than the draft {barge.draft} m")
-    return _built_body(barge, float(panel_size), bool(symmetric))
+    return _built_body(barge, gap_resolved_panel_size(barge, panel_size, water_depth), bool(symmetric))
+
+
+def gap_resolved_panel_size(barge, panel_size, water_depth):
+    """``panel_size``, or less where the gap under the keel needs it (m).
+
+    Panels no larger than :data:`~seaload.bem3d.solve.MAX_PANEL_OVER_CLEARANCE` times the under-keel
+    clearance d - h: at d/h = 1.5 (paper D's charts, a 2.5 m gap) 3.33 m panels put the heave added mass
+    1.4 % and the damping 2.1 % below their 1.67 m values, 2.5 m panels 0.2 % and 0.5 %.
+    """
+    clearance = float(water_depth) - barge.draft
+    return float(min(float(panel_size), MAX_PANEL_OVER_CLEARANCE * clearance))
 
 
 @functools.lru_cache(maxsize=8)
@@ -652,7 +663,7 @@ def design_chart_case(length_over_half_beam, depth_over_draft, *, ka, wave_direc
     xarray.Dataset
         :func:`chart_coefficients` on (ka, wave_direction, influenced_dof,
         radiating_dof), with ``omega`` on ka; NaN where k d < :data:`MIN_KD`
-        (not solved: Capytaine's finite-depth Green function is unreliable there).
+        (not solved: below the validated range of the finite-depth Green function).
     """
     draft = half_beam / half_beam_over_draft
     depth = float(depth_over_draft) * draft
@@ -673,7 +684,8 @@ def design_chart_case(length_over_half_beam, depth_over_draft, *, ka, wave_direc
     out = out.set_coords("omega")
     out["omega"].attrs = {"long_name": "Angular frequency", "units": "rad/s"}
     out["ka"].attrs = {"long_name": "ka (a half-beam)", "units": "1"}
-    out.attrs = {"nb_hull_panels": int(body.mesh.nb_faces), "panel_size": float(panel_size), "method": "3d"}
+    out.attrs = {"nb_hull_panels": int(body.mesh.nb_faces),
+                 "panel_size": gap_resolved_panel_size(barge, panel_size, depth), "method": "3d"}
     return out
 
 
@@ -684,7 +696,7 @@ CHART_FORCES = ((0.0, "Surge"), (0.0, "Heave"), (0.0, "Pitch"), (45.0, "Sway"), 
                 (90.0, "Sway"), (90.0, "Heave"), (90.0, "Roll"))
 
 
-def design_chart_panels(charts, length_over_half_beam, kind):
+def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
     """Panels of paper D's design charts (Figs. 9-11) for one l/a, for :func:`plot_panels`.
 
     Parameters
@@ -699,22 +711,30 @@ def design_chart_panels(charts, length_over_half_beam, kind):
         phases, the paper's time convention is not stated); the diagonal added
         masses and damping coefficients a_kk, b_kk.
 
+    limits : bool, default False
+        Attach the long-wave limits of :func:`chart_long_wave_limits` to the |f3| and b33 panels.
+
     Returns
     -------
-    list of (title, DataArray)
+    list of (title, DataArray) or (title, DataArray, reference)
     """
     ds = charts.sel(length_over_half_beam=length_over_half_beam)
+    ref = chart_long_wave_limits(charts, length_over_half_beam) if limits else None
+
+    def with_limit(panel, dof, name):
+        return panel + (ref[name],) if ref is not None and dof == "Heave" else panel
     tag = f"l/a = {length_over_half_beam:g}"
     f = ds.excitation_force
     if kind == "forces":
-        return [(f"|f{_DOF_NUMBER[d]}|, α = {a:g}°, {tag}", abs(f.sel(influenced_dof=d).sel(
-            wave_direction=np.radians(a), method="nearest"))) for a, d in CHART_FORCES]
+        return [with_limit((f"|f{_DOF_NUMBER[d]}|, α = {a:g}°, {tag}", abs(f.sel(influenced_dof=d).sel(
+            wave_direction=np.radians(a), method="nearest"))), d, "f3") for a, d in CHART_FORCES]
     if kind == "parts":
         head = f.sel(wave_direction=0.0, method="nearest")
         return [(f"f{_DOF_NUMBER[d]}{part[0]}, α = 0°, {tag}", getattr(head.sel(influenced_dof=d), part[1]))
                 for d in ("Surge", "Heave", "Pitch") for part in (("R", "real"), ("I", "imag"))]
     if kind == "coefficients":
-        return [(f"{letter}{_DOF_NUMBER[d]}{_DOF_NUMBER[d]}, {tag}", ds[var].sel(influenced_dof=d, radiating_dof=d))
+        return [with_limit((f"{letter}{_DOF_NUMBER[d]}{_DOF_NUMBER[d]}, {tag}", ds[var].sel(influenced_dof=d, radiating_dof=d)),
+                           d if letter == "b" else None, "b33")
                 for d in RIGID_BODY_DOFS for letter, var in (("a", "added_mass"), ("b", "radiation_damping"))]
     raise ValueError(f"kind must be 'forces', 'parts' or 'coefficients', got {kind!r}")
 
@@ -751,9 +771,11 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
 
     Parameters
     ----------
-    panels : list of (title, DataArray)
+    panels : list of (title, DataArray) or (title, DataArray, reference)
         Each DataArray (real) has dimension ``x`` and optionally ``family``
-        and ``style``.
+        and ``style``.  A ``reference`` (e.g. from :func:`long_wave_limit_panels`) is a DataArray along ``x``
+        (and optionally ``family``) drawn as thin dotted lines in the family's colour, labelled by its
+        ``long_name`` attribute.
     x : str
         Abscissa dimension (e.g. ``"omega"`` or ``"ka"``).
     family : str, optional
@@ -770,7 +792,7 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
     fig, axes = plotting.figure(nrows, ncols, width=3.4 * ncols, height=2.7 * nrows, squeeze=False)
     axes = axes.ravel()
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for ax, (title, da) in zip(axes, panels):
+    for ax, (title, da, *reference) in zip(axes, panels):
         styles = da[style].values if style and style in da.dims else [None]
         # the family may be a dimension or a 1-D coordinate along one (e.g. d/a along water_depth)
         family_dim = None
@@ -791,10 +813,86 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
                     lab = f"{lab}, {s}" if lab else str(s)
                 ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
                         **CURVE_STYLES.get(str(s), {}))
+        for ref in reference:
+            _plot_reference(ax, ref, x, family_dim, colours)
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(xlabel or x)
     for ax in axes[n:]:
         ax.set_visible(False)
     if axes[0].get_legend_handles_labels()[0]:
         axes[0].legend(fontsize=7)
+    for ax in axes[1:n]:   # reference lines named on the panels that carry them
+        labelled = [h for h, lab in zip(*ax.get_legend_handles_labels()) if lab and not lab.startswith("_")]
+        if labelled:
+            ax.legend(handles=labelled, fontsize=7)
     return fig, axes
+
+
+def _plot_reference(ax, ref, x, family_dim, colours):
+    """Dotted reference curves (one per family value when ``ref`` has the family dimension)."""
+    label = ref.attrs.get("long_name", "reference")
+    if family_dim and family_dim in ref.dims:
+        for fi in range(ref.sizes[family_dim]):
+            sub = ref.isel({family_dim: fi})
+            ax.plot(sub[x].values, sub.values, ":", lw=1.0, color=colours[fi % len(colours)],
+                    label=label if fi == 0 else None)
+    else:
+        ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)
+
+
+def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
+    """The k d -> 0 limits of :mod:`seaload.bem3d.limits` on the grid of a :func:`depth_series`, as reference curves.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        From :func:`depth_series` over ``omega`` (dimensions ``water_depth``, ``omega``); infinite depths are
+        dropped (no long-wave limit there).
+    barge : Barge
+        For the waterplane area.
+
+    Returns
+    -------
+    xarray.Dataset
+        On (water_depth, omega): ``surge_rao`` (1 / tanh k d, m/m), ``heave_rao`` (1, m/m), ``heave_damping``
+        (rho omega A_wp^2 / (4 d), kg/s), ``heave_force`` (rho g A_wp, N/m), each with a ``long_name``.
+    """
+    from . import limits
+    depths = [float(d) for d in ds.water_depth.values if np.isfinite(d)]
+    awp = barge.length * barge.beam
+    w = ds.omega.values
+    rows = {name: [] for name in ("surge_rao", "heave_rao", "heave_damping", "heave_force")}
+    for d in depths:
+        rows["surge_rao"].append(limits.long_wave_surge_rao(w, d, g=g))
+        rows["heave_rao"].append(np.ones_like(w))
+        rows["heave_damping"].append(limits.long_wave_heave_damping(w, awp, d, rho=rho))
+        rows["heave_force"].append(np.full_like(w, limits.long_wave_heave_force(awp, rho=rho, g=g)))
+    coords = {"water_depth": depths, "omega": w}
+    texts = {"surge_rao": ("long-wave limit 1/tanh kd", "m/m"), "heave_rao": ("long-wave limit 1", "m/m"),
+             "heave_damping": ("long-wave limit ρωA_wp²/(4d)", "kg/s"), "heave_force": ("long-wave limit ρgA_wp", "N/m")}
+    out = xr.Dataset({name: (("water_depth", "omega"), np.array(v)) for name, v in rows.items()}, coords=coords)
+    for name, (text, units) in texts.items():
+        out[name].attrs = {"long_name": text, "units": units}
+    return out
+
+
+def chart_long_wave_limits(charts, length_over_half_beam, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
+    """Long-wave limits of paper D's design charts for one l/a, in the charts' form, on (depth_over_draft, ka).
+
+    f3 -> rho g A_wp / (rho g 2a l) = 2 and b33 -> rho omega A_wp^2 / (4 d) / (rho V sqrt(g/l)) with
+    A_wp = 4 l a, V = 8 l a h (:mod:`seaload.bem3d.limits`); a and a/h from ``PAPER_D["charts"]``.
+    """
+    from . import limits
+    ds = charts.sel(length_over_half_beam=length_over_half_beam)
+    a = float(PAPER_D["charts"]["half_beam"])
+    draft = a / float(PAPER_D["charts"]["half_beam_over_draft"])
+    l = float(length_over_half_beam) * a
+    awp, volume = 4 * l * a, 8 * l * a * draft
+    b33 = [limits.long_wave_heave_damping(ds.omega.sel(depth_over_draft=r).values, awp, float(r) * draft, rho=rho)
+           / (rho * volume * np.sqrt(g / l)) for r in ds.depth_over_draft.values]
+    out = xr.Dataset({"b33": (("depth_over_draft", "ka"), np.array(b33))},
+                     coords={"depth_over_draft": ds.depth_over_draft.values, "ka": ds.ka.values})
+    out["f3"] = xr.full_like(out["b33"], limits.long_wave_heave_force(awp, rho=rho, g=g) / (rho * g * 2 * a * l))
+    out["b33"].attrs = {"long_name": "long-wave limit ρωA_wp²/(4d)", "units": "1"}
+    out["f3"].attrs = {"long_name": "long-wave limit ρgA_wp", "units": "1"}
+    return out
