@@ -250,3 +250,15 @@ def test_warns_when_panels_exceed_the_gap_under_the_keel():
     body = box_barge(20.0, 20.0, 5.0, panel_size=2.5, lid=False)
     with pytest.warns(ResolutionWarning, match="under-keel clearance"):
         solve_body(body, [omega_at(0.5, 6.0)], 0.0, water_depth=6.0)   # clearance 1 m < 2.5 m panels
+
+
+def test_drift_solves_in_long_waves():
+    """seaload.drift uses the same Green function down to k d = 0.01: the drift force vanishes in long waves."""
+    from seaload.bem3d import studies
+    barge = studies.paper_d_barge("F7")
+    omega = [omega_at(0.02), omega_at(1.5)]
+    ds = studies.barge_drift(barge, omega, [np.pi / 2], water_depth=DEPTH, panel_size=6.0, drift_methods=["far_field"])
+    f2 = studies.drift_coefficients(ds.drift_force.sel(drift_method="far_field", wave_direction=np.pi / 2),
+                                    barge).sel(drift_dof="Sway").values
+    # long waves pass the barge (drift ~ (k l)^4 = 1e-6 at kd = 0.02, k l = 0.06); short ones reflect (f2 ~ 1-3)
+    assert abs(f2[0]) < 1e-3 * abs(f2[1]) and f2[1] > 0.5

@@ -71,9 +71,10 @@ NB_DISPERSION_ROOTS = 200
 MIN_KD_FINITE_DEPTH = 0.01
 
 #: From this k d up, finite depth is handed to Capytaine's Delhommeau (Prony fit of the wave part): there the
-#: two agree to 0.1 % on the truncated cylinder (tests/test_bem3d_green.py, 0.5 % asserted for k d >= 0.5),
-#: Delhommeau is 2-4 x faster, and at large k d more accurate (it meets the deep-water solve to 1e-4 at
-#: k d = 13.6, the FinGreen3D route to 0.2-0.5 %).
+#: two agree to about 0.1 % on the truncated cylinder (tests/test_bem3d_green.py asserts 0.5 % for k d >= 0.5)
+#: and Delhommeau is 1.5-3 x faster (benchmarks/finite_depth.py); it also avoids the kernel's small-R range
+#: (R < 0.05 d), which deep water puts between many neighbouring panels.  (At k d = 13.6 on a 4 x 4 x 2 m box
+#: both meet the deep-water solve to 1e-3.)
 KD_SWITCH = 1.0
 
 #: Panels whose centre is closer than this many panel radii to the collocation point are integrated with
