@@ -262,3 +262,16 @@ def test_drift_solves_in_long_waves():
                                     barge).sel(drift_dof="Sway").values
     # long waves pass the barge (drift ~ (k l)^4 = 1e-6 at kd = 0.02, k l = 0.06); short ones reflect (f2 ~ 1-3)
     assert abs(f2[0]) < 1e-3 * abs(f2[1]) and f2[1] > 0.5
+
+
+def test_2d_section_heave_damping_long_wave_limit():
+    """b33 -> (rho B^2 / 2) sqrt(g / d) for a 2D section as k d -> 0 (shallow-water plane waves on both sides)."""
+    from seaload.bem3d import long_wave_heave_damping_2d
+    omega = [omega_at(kd) for kd in (0.005, 0.01, 0.02)]
+    sec = solve_section(rectangle(40.0, 5.4), omega, water_depth=DEPTH, method="eigenfunction")
+    b33 = sec.radiation_damping.sel(influenced_dof="Heave", radiating_dof="Heave").values
+    ratio = b33 / long_wave_heave_damping_2d(40.0, DEPTH)
+    # the correction is O((k B)^2): measured 1.0e-5 / 4.1e-5 / 1.6e-4 at kd = 0.005 / 0.01 / 0.02
+    # (k B = 0.02 / 0.04 / 0.08), growing fourfold per doubling of k
+    assert abs(ratio[0] - 1.0) < 1e-4
+    assert abs(ratio[0] - 1.0) < abs(ratio[1] - 1.0) < abs(ratio[2] - 1.0)
