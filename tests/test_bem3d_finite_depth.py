@@ -2,23 +2,27 @@
 
 The oracle (tests/oracles/cylinder.py, Yeung 1981 / Garrett 1971 matching, converged to <= 4e-4 of each
 curve's maximum) is independent of every Green function.  solve_body uses the FinGreen3D route below
-k d = 1 and Capytaine's Delhommeau above (seaload.bem3d.green.KD_SWITCH), so both are covered.
+k d = 1 and Capytaine's Delhommeau above, except near the sea floor (clearance < d/2: d/T < 2 here), where the
+FinGreen3D route is kept at every k d (seaload.bem3d.solve.make_green_function), so both are covered.
 
-Measured, direct method, worst difference over k d in each curve relative to the curve's maximum
-(a = T = 1 m; axisymmetric meshes of seaload.bem3d.truncated_cylinder, clustered at the bottom corner):
+Measured, direct method, worst difference over k d = 0.01 ... 3 in each curve relative to the curve's maximum
+(a = T = 1 m; axisymmetric meshes of seaload.bem3d.truncated_cylinder, clustered at the bottom corner), worst
+over d/T = 2, 5, 10, and at d/T = 1.2 where it differs:
 
-=========  ============  =========================================================
-panel      panels        surge A/B/F, heave A/B/F, pitch A/B/F (%), worst over d/T
-=========  ============  =========================================================
-0.14 m     1152          0.35 0.22 0.25, 0.53 2.77 2.33, 1.80 2.11 0.88
-0.10 m     2176          0.24 0.19 0.12, 0.29 0.80 1.05, 1.12 1.22 0.52
-0.07 m     4416          0.17 0.16 0.06, 0.16 0.33 0.50, 0.70 0.70 0.30
-=========  ============  =========================================================
+=======  ======  ==========================================================
+panel    panels  surge A/B/F, heave A/B/F, pitch A/B/F (%)
+=======  ======  ==========================================================
+0.14 m   1152    0.35 0.22 0.14, 0.33 1.03 0.29, 1.78 1.96 0.83
+0.10 m   2176    0.24 0.19 0.09, 0.21 0.66 0.16, 1.09 1.12 0.48
+0.07 m   4416    0.17 0.16 0.05, 0.16 0.40 0.09, 0.67 0.70 0.28
+=======  ======  ==========================================================
 
-(the d/T = 1.2 gap sets the heave damping and force columns at 0.14 m: bottom panels of 0.14 m against a
-0.2 m gap; at d/T >= 2 they are 0.7-1.0 % there).  The error falls like h^1.3-1.5 in the panel size h; the
-issue's 1 % of each curve's maximum is met from 0.07 m panels (slow test), the default test checks 0.1 m
-panels against their measured mesh error.  The indirect (source) method is first order: 2-5 % at 0.1 m.
+At d/T = 1.2 (bottom panels no larger than half the 0.2 m gap from 0.1 m down), FinGreen3D route at every k d:
+heave 0.29 0.80 1.05 at 0.1 m and 0.16 0.33 0.50 at 0.07 m; handing k d >= 1 to Delhommeau there gave heave
+1.06 1.38 1.63 and 0.88 2.11 1.62, which is why bodies near the sea floor keep the FinGreen3D route.  The error
+falls like h^1.3-1.5 in the panel size h; the issue's 1 % of each curve's maximum is met from 0.07 m panels
+(slow test); the default test checks 0.1 m panels against their measured mesh error.  The indirect (source)
+method is first order: 2-5 % at 0.1 m.
 """
 
 import numpy as np
@@ -58,7 +62,7 @@ def _worst_differences(depth_over_draft, kd, panel_size, method="direct"):
 def test_cylinder_at_tenth_radius_panels_within_its_mesh_error(depth_over_draft):
     worst = _worst_differences(depth_over_draft, [0.01, 0.05, 0.3, 0.8, 2.0], 0.1)
     # 0.1 m panels: measured <= 1.22 % (pitch), <= 1.05 % (heave force at d/T = 1.2), <= 0.8 % otherwise,
-    # over the full k d = 0.01 ... 3 grid; 1.5 % leaves room for the coarser k d sampling only
+    # over the full k d = 0.01 ... 3 grid: 1.5 % is their mesh error with a margin
     for key, value in worst.items():
         assert value < 0.015, (key, value)
 
@@ -69,6 +73,6 @@ def test_cylinder_converged_within_one_percent(depth_over_draft):
     kd = [0.01, 0.03, 0.1, 0.3, 0.5, 1.0, 2.0, 3.0]
     worst = _worst_differences(depth_over_draft, kd, 0.07)
     for key, value in worst.items():
-        assert value < 0.01, (key, value)         # the issue's criterion; measured <= 0.70 %
+        assert value < 0.01, (key, value)         # the issue's criterion; measured <= 0.70 % (d/T >= 2)
     coarse = _worst_differences(depth_over_draft, kd, 0.14)
     assert max(coarse.values()) > max(worst.values())   # and it is a mesh error: it shrinks with the panels

@@ -275,3 +275,12 @@ def test_2d_section_heave_damping_long_wave_limit():
     # (k B = 0.02 / 0.04 / 0.08), growing fourfold per doubling of k
     assert abs(ratio[0] - 1.0) < 1e-4
     assert abs(ratio[0] - 1.0) < abs(ratio[1] - 1.0) < abs(ratio[2] - 1.0)
+
+
+def test_bodies_near_the_sea_floor_keep_the_fingreen3d_route():
+    from seaload.bem3d.solve import make_green_function
+    body = box_barge(20.0, 20.0, 5.4, panel_size=5.0, lid=False)
+    assert make_green_function(body, 10.0).kd_switch == np.inf          # clearance 0.46 d
+    assert make_green_function(body, 10.8).kd_switch == 1.0             # clearance 0.50 d
+    assert make_green_function(body, np.inf).kd_switch == 1.0           # deep water: Delhommeau anyway
+    assert make_green_function().kd_switch == 1.0

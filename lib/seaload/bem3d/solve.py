@@ -38,7 +38,7 @@ from ..constants import DEFAULTS
 from ..waves import check_omega, check_water_depth, wavenumber
 from ._mesh import max_edge_length
 from .bodies import ResolutionWarning, max_panel_size
-from .green import FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
+from .green import KD_SWITCH, FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
 
 LOG = logging.getLogger(__name__)
 
@@ -54,12 +54,34 @@ WALL_CLOCK_ATTRS = ("creation_of_dataset", "start_of_computation", "end_of_compu
 GREEN_FUNCTION_SETTINGS = {"finite_depth_prony_decomposition_method": "fortran"}
 
 
-def make_green_function():
-    """The workbook's Green function: Delhommeau in deep water, :class:`FiniteDepthGreenFunction` in finite depth."""
-    return FiniteDepthGreenFunction(**GREEN_FUNCTION_SETTINGS)
+#: Under-keel clearance, as a fraction of the depth, from which finite-depth solves at k d >= KD_SWITCH are
+#: handed to Capytaine's Delhommeau.  Nearer the sea floor Delhommeau is the less accurate of the two (truncated
+#: cylinder a = T, 0.07 m panels, k d = 2-3: heave damping / force 2.1 / 1.6 % of their maxima off at d/T = 1.2,
+#: against 0.3 / 0.5 % by the FinGreen3D route; 0.4 / 0.1 % at d/T = 2), so such bodies keep the FinGreen3D
+#: route at every k d.
+MIN_CLEARANCE_FOR_DELHOMMEAU = 0.5
 
 
-def make_solver(method="indirect"):
+def make_green_function(body=None, water_depth=np.inf):
+    """The workbook's Green function: Delhommeau in deep water, :class:`FiniteDepthGreenFunction` in finite depth.
+
+    Parameters
+    ----------
+    body : capytaine.FloatingBody, optional
+        With ``water_depth``: a hull closer to the sea floor than :data:`MIN_CLEARANCE_FOR_DELHOMMEAU` d keeps
+        the FinGreen3D route at every k d (``kd_switch = inf``).
+    water_depth : float, default inf
+        m.
+    """
+    kd_switch = KD_SWITCH
+    if body is not None and np.isfinite(water_depth):
+        clearance = float(water_depth) - _draft(body)
+        if clearance < MIN_CLEARANCE_FOR_DELHOMMEAU * float(water_depth) * (1.0 - 1e-9):
+            kd_switch = np.inf
+    return FiniteDepthGreenFunction(kd_switch=kd_switch, **GREEN_FUNCTION_SETTINGS)
+
+
+def make_solver(method="indirect", *, body=None, water_depth=np.inf):
     """A fresh ``capytaine.BEMSolver`` with the workbook's deterministic Green function.
 
     Parameters
@@ -67,6 +89,8 @@ def make_solver(method="indirect"):
     method : {"indirect", "direct"}, default "indirect"
         Capytaine's boundary integral equation: source distribution (Nemoh's,
         the default) or potential (Green's identity, as WAMIT).
+    body, water_depth : optional
+        The body to be solved and the depth (m), for :func:`make_green_function`'s choice near the sea floor.
 
     Returns
     -------
@@ -75,7 +99,7 @@ def make_solver(method="indirect"):
     """
     if method not in ("indirect", "direct"):
         raise ValueError(f"method must be 'indirect' or 'direct', got {method!r}")
-    return cpt.BEMSolver(green_function=make_green_function(), method=method)
+    return cpt.BEMSolver(green_function=make_green_function(body, water_depth), method=method)
 
 
 def _check_wave_direction(wave_direction):
@@ -271,7 +295,7 @@ def solve_body(body, omega, wave_direction=0.0, *, water_depth=np.inf, rho=DEFAU
     """
     omega, beta, water_depth = _check_inputs(body, omega, wave_direction, water_depth, rho, g)
     warn_resolution(body, omega, water_depth, g)
-    solver = make_solver(method)
+    solver = make_solver(method, body=body, water_depth=water_depth)
     env = dict(water_depth=water_depth, rho=float(rho), g=float(g))
     problems = [cpt.RadiationProblem(body=body, omega=float(w), radiating_dof=dof, **env)
                 for w in omega for dof in body.dofs]

@@ -317,7 +317,7 @@ def _responses_3d(barge, omega, wave_direction, *, water_depth, panel_size, rho,
 
     body = barge_body(barge, panel_size=panel_size, water_depth=water_depth)
     pressures = solve_pressures(body, omega, wave_direction, water_depth=water_depth, rho=rho, g=g,
-                                solver=make_solver())
+                                solver=make_solver(body=body, water_depth=water_depth))
     md = barge_mass_distribution(barge, rho)
     c = restoring_stiffness(pressures, md)
     m, xi = _motions(pressures, md, c, roll_damping_fraction)
@@ -505,7 +505,8 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         raise ValueError(f"drift_methods must be a non-empty subset of ('near_field', 'far_field'), got {drift_methods!r}")
     check_kd(omega, water_depth, g)
     body = barge_body(barge, panel_size=panel_size, water_depth=water_depth, symmetric=False)
-    sol = drift.solve_first_order(body, omega, beta, water_depth=water_depth, rho=rho, g=g, solver=make_solver())
+    sol = drift.solve_first_order(body, omega, beta, water_depth=water_depth, rho=rho, g=g,
+                                  solver=make_solver(body=body, water_depth=water_depth))
     m = inertia_matrix(barge.mass_model(rho))
     c = barge_stiffness(barge, rho, g)
     damping = _roll_damping(sol.dataset, roll_damping_fraction, m, c)

@@ -179,7 +179,7 @@ def solve_first_order(body, omega, wave_direction, *, water_depth=np.inf, rho=DE
     if not restrained and len(body.dofs) == 0:
         raise ValueError("a free body needs dofs (or pass restrained=True)")
     check_kd(omega, water_depth, g)
-    solver = solver if solver is not None else make_solver("indirect")
+    solver = solver if solver is not None else make_solver("indirect", body=body, water_depth=water_depth)
     depth_kw = {} if not np.isfinite(water_depth) else {"water_depth": water_depth}
     t0 = time.perf_counter()
     diffraction, radiation, wavenumber, flat = [], [], [], []

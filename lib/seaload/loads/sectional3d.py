@@ -331,7 +331,7 @@ def solve_pressures(body, omega, wave_direction=(0.0,), *, water_depth=np.inf, r
     dofs, centre = _rigid_dofs(body)
     centres, normals, areas, verts = _face_geometry(body.mesh)
     nf = centres.shape[0]
-    solver = make_solver() if solver is None else solver  # deterministic finite-depth Green function
+    solver = make_solver(body=body, water_depth=water_depth) if solver is None else solver
     env = dict(water_depth=water_depth, rho=rho, g=g)
 
     problems = []

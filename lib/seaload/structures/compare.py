@@ -206,7 +206,7 @@ def pressures_3d(structure, omega, wave_direction, *, water_depth=np.inf, panel_
         body = _split_body(structure, h, water_depth)
         LOG.info("3D solve of %s: %d hull panels, %d frequencies", structure.name, body.mesh.nb_faces, len(omega))
         return solve_pressures(body, omega, beta, water_depth=water_depth, rho=structure.rho, g=structure.g,
-                               solver=make_solver())
+                               solver=make_solver(body=body, water_depth=water_depth))
 
     return cached("structure_pressures", params, compute)
 
