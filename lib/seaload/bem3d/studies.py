@@ -841,6 +841,10 @@ def _plot_reference(ax, ref, x, family_dim, colours):
         ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)
 
 
+#: Reference curves of the long-wave limits are drawn up to this k d (beyond, they are no limit of anything).
+LIMIT_KD_MAX = 0.5
+
+
 def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
     """The k d -> 0 limits of :mod:`seaload.bem3d.limits` on the grid of a :func:`depth_series`, as reference curves.
 
@@ -856,7 +860,8 @@ def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
     -------
     xarray.Dataset
         On (water_depth, omega): ``surge_rao`` (1 / tanh k d, m/m), ``heave_rao`` (1, m/m), ``heave_damping``
-        (rho omega A_wp^2 / (4 d), kg/s), ``heave_force`` (rho g A_wp, N/m), each with a ``long_name``.
+        (rho omega A_wp^2 / (4 d), kg/s), ``heave_force`` (rho g A_wp, N/m), each with a ``long_name``;
+        NaN where k d > :data:`LIMIT_KD_MAX`.
     """
     from . import limits
     depths = [float(d) for d in ds.water_depth.values if np.isfinite(d)]
@@ -871,7 +876,9 @@ def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
     coords = {"water_depth": depths, "omega": w}
     texts = {"surge_rao": ("long-wave limit 1/tanh kd", "m/m"), "heave_rao": ("long-wave limit 1", "m/m"),
              "heave_damping": ("long-wave limit ρωA_wp²/(4d)", "kg/s"), "heave_force": ("long-wave limit ρgA_wp", "N/m")}
-    out = xr.Dataset({name: (("water_depth", "omega"), np.array(v)) for name, v in rows.items()}, coords=coords)
+    kd = np.array([wavenumber(w, d, g=g) * d for d in depths])
+    out = xr.Dataset({name: (("water_depth", "omega"), np.where(kd <= LIMIT_KD_MAX, np.array(v), np.nan))
+                      for name, v in rows.items()}, coords=coords)
     for name, (text, units) in texts.items():
         out[name].attrs = {"long_name": text, "units": units}
     return out
@@ -881,7 +888,8 @@ def chart_long_wave_limits(charts, length_over_half_beam, *, rho=PAPER_D["rho"],
     """Long-wave limits of paper D's design charts for one l/a, in the charts' form, on (depth_over_draft, ka).
 
     f3 -> rho g A_wp / (rho g 2a l) = 2 and b33 -> rho omega A_wp^2 / (4 d) / (rho V sqrt(g/l)) with
-    A_wp = 4 l a, V = 8 l a h (:mod:`seaload.bem3d.limits`); a and a/h from ``PAPER_D["charts"]``.
+    A_wp = 4 l a, V = 8 l a h (:mod:`seaload.bem3d.limits`); a and a/h from ``PAPER_D["charts"]``; NaN where
+    k d > :data:`LIMIT_KD_MAX`.
     """
     from . import limits
     ds = charts.sel(length_over_half_beam=length_over_half_beam)
@@ -894,6 +902,8 @@ def chart_long_wave_limits(charts, length_over_half_beam, *, rho=PAPER_D["rho"],
     out = xr.Dataset({"b33": (("depth_over_draft", "ka"), np.array(b33))},
                      coords={"depth_over_draft": ds.depth_over_draft.values, "ka": ds.ka.values})
     out["f3"] = xr.full_like(out["b33"], limits.long_wave_heave_force(awp, rho=rho, g=g) / (rho * g * 2 * a * l))
+    kd = out.ka / a * out.depth_over_draft * draft
+    out = out.where(kd <= LIMIT_KD_MAX)
     out["b33"].attrs = {"long_name": "long-wave limit ρωA_wp²/(4d)", "units": "1"}
     out["f3"].attrs = {"long_name": "long-wave limit ρgA_wp", "units": "1"}
     return out
