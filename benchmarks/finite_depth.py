@@ -4,8 +4,9 @@ Case: paper D's 60 x 40 x 5.4 m barge (Figs. 7-8) in d = 10 m, the notebooks' 3.
 irregular-frequency lid, both mirror symmetries, one thread.  One "frequency" is the six radiation problems
 plus one diffraction problem.  Routes:
 
-* ``seaload``: ``solve_body``'s Green function (FinGreen3D route below k d = 1, Delhommeau above);
-* ``FinGreen3D route``: the same with ``kd_switch = inf`` (the corrected HAMS kernel at every k d);
+* ``seaload``: ``solve_body``'s Green function for this body (``make_green_function(body, d)``: the FinGreen3D
+  route at every k d, since the hull is closer to the sea floor than d/2);
+* ``seaload, kd >= 1 to Delhommeau``: the route bodies further from the sea floor get;
 * ``Delhommeau``: Capytaine's own finite-depth Green function (Prony fit), only where it is reliable.
 
 Usage (from the repository root)::
@@ -24,7 +25,7 @@ from threadpoolctl import threadpool_limits
 from _timing import timed
 from seaload.bem3d import ResolutionWarning, box_barge
 from seaload.bem3d.green import FiniteDepthGreenFunction
-from seaload.bem3d.solve import GREEN_FUNCTION_SETTINGS
+from seaload.bem3d.solve import GREEN_FUNCTION_SETTINGS, make_green_function
 
 DEPTH = 10.0
 G = 9.81
@@ -61,8 +62,8 @@ def main():
         warnings.simplefilter("ignore", ResolutionWarning)
         body = box_barge(60.0, 40.0, 5.4, panel_size=args.panel_size)
     routes = {
-        "seaload": FiniteDepthGreenFunction(**GREEN_FUNCTION_SETTINGS),
-        "FinGreen3D route": FiniteDepthGreenFunction(kd_switch=np.inf, **GREEN_FUNCTION_SETTINGS),
+        "seaload": make_green_function(body, DEPTH),
+        "kd >= 1 Delhommeau": FiniteDepthGreenFunction(**GREEN_FUNCTION_SETTINGS),
         "Delhommeau": cpt.Delhommeau(**GREEN_FUNCTION_SETTINGS),
     }
     print(f"60 x 40 x 5.4 m barge, d = {DEPTH:g} m, {body.mesh.nb_faces} hull + {body.lid_mesh.nb_faces} lid panels "

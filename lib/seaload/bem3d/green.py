@@ -51,6 +51,7 @@ Laplace's equation. Proc. R. Soc. A 455, 1767-1797.
 """
 
 import ctypes
+import types
 from importlib import import_module
 
 import numba
@@ -329,11 +330,24 @@ def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radi
     return S, K
 
 
+def _mirror_z(a, water_depth):
+    a = np.array(a, float)
+    a[..., 2] = -2.0 * water_depth - a[..., 2]
+    return a
+
+
 def _bottom_image(mesh, water_depth):
-    """The mirror image of ``mesh`` in the sea floor z = -d, normals mirrored (faces reversed)."""
-    vertices = np.array(mesh.vertices, float)
-    vertices[:, 2] = -2.0 * water_depth - vertices[:, 2]
-    return cpt.Mesh(vertices, np.asarray(mesh.faces)[:, ::-1], auto_clean=False, auto_check=False)
+    """The mirror image of ``mesh`` in the sea floor z = -d (normals mirrored), as Capytaine's Rankine routines
+    read a mesh: the arrays are mirrored directly (building a capytaine Mesh recomputes them, 0.2 s for 400
+    panels)."""
+    points, weights = mesh.quadrature_points
+    normals = np.array(mesh.faces_normals, float)
+    normals[:, 2] *= -1.0
+    return types.SimpleNamespace(
+        vertices=_mirror_z(mesh.vertices, water_depth), faces=np.asarray(mesh.faces)[:, ::-1],
+        faces_centers=_mirror_z(mesh.faces_centers, water_depth), faces_normals=normals,
+        faces_areas=np.asarray(mesh.faces_areas), faces_radiuses=np.asarray(mesh.faces_radiuses),
+        quadrature_points=(_mirror_z(points, water_depth), np.asarray(weights)), nb_faces=int(mesh.nb_faces))
 
 
 class FiniteDepthGreenFunction(AbstractGreenFunction):
