@@ -14,11 +14,15 @@ R the horizontal distance:
   exactly this sum, with the ``I/2`` jump of the double layer), and so is the
   sea-floor image ``1/r_b`` (taken out of ``G_w``), which is nearly singular
   for panels close to the bottom;
-* ``G_w`` and its gradient: the FinGreen3D kernel of Liu et al. (John's
-  eigenfunction series, Pidcock's and Linton's representations near R = 0),
-  which ships compiled inside Capytaine 3.0 (``fingreen3d_routine``), called
-  here point by point from numba, integrated by 2 x 2 Gauss-Legendre points on
-  the panels near the collocation point and by the centroid rule further away.
+* ``G_w`` and its gradient: John's (1950) eigenfunction series, summed here
+  (:func:`_series`, scipy's Bessel functions called from numba) from R = 0.05 d
+  up; below, the FinGreen3D kernel of Liu et al. (Pidcock's and Linton's
+  representations near R = 0), which ships compiled inside Capytaine 3.0
+  (``fingreen3d_routine``), called point by point from numba in units of the
+  depth; both integrated by 2 x 2 Gauss-Legendre points on the panels near
+  the collocation point and by the centroid rule further away;
+* from k d = :data:`KD_SWITCH` up, for bodies not close to the sea floor
+  (:func:`seaload.bem3d.solve.make_green_function`), Capytaine's Delhommeau.
 
 Why not Capytaine's own routes (measured, Capytaine 3.0.0):
 
@@ -37,8 +41,10 @@ Why not Capytaine's own routes (measured, Capytaine 3.0.0):
   point in both methods; on a 200 x 20 x 5 m barge in 10 m at k d = 0.6 the
   heave added mass per metre came out 20-25 % below the 2D eigenfunction
   value.  This module calls the routine with the arguments in their documented
-  order (tests/test_bem3d_green.py checks dG/dz against finite differences
-  of G and against an independent quadrature of John's integral).
+  order (tests/test_bem3d_green.py checks dG/dz against the free-surface and
+  sea-floor conditions, tests/test_oracle_john_green.py against an independent
+  quadrature of John's integral, which also found FinGreen3D's own series
+  routines inaccurate: hence seaload's summation from R = 0.05 d up).
 
 References
 ----------
@@ -64,8 +70,8 @@ from ..waves import evanescent_wavenumbers
 
 __all__ = ["FiniteDepthGreenFunction", "wave_part", "MIN_KD_FINITE_DEPTH", "NB_DISPERSION_ROOTS"]
 
-#: Roots of the dispersion relation passed to the kernel (the propagating one and the evanescent ones),
-#: as Capytaine's FinGreen3D wrapper passes; the series routines stop far earlier once converged.
+#: Roots of the dispersion relation passed to the FinGreen3D kernel (the propagating one and the evanescent
+#: ones), as Capytaine's FinGreen3D wrapper passes.
 NB_DISPERSION_ROOTS = 200
 
 #: Smallest k d accepted: the validated range of tests/test_bem3d_finite_depth.py.
