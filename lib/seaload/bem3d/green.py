@@ -77,11 +77,13 @@ NB_DISPERSION_ROOTS = 200
 #: Smallest k d accepted: the validated range of tests/test_bem3d_finite_depth.py.
 MIN_KD_FINITE_DEPTH = 0.01
 
-#: From this k d up, finite depth is handed to Capytaine's Delhommeau (Prony fit of the wave part): there the
-#: two agree to about 0.1 % on the truncated cylinder (tests/test_bem3d_green.py asserts 0.5 % for k d >= 0.5)
-#: and Delhommeau is 1.5-3 x faster (benchmarks/finite_depth.py); it also avoids the kernel's small-R range
-#: (R < 0.05 d), which deep water puts between many neighbouring panels.  (At k d = 13.6 on a 4 x 4 x 2 m box
-#: both meet the deep-water solve to 1e-3.)
+#: From this k d up, finite depth is handed to Capytaine's Delhommeau (Prony fit of the wave part), for bodies
+#: not close to the sea floor (seaload.bem3d.solve.make_green_function): there the two agree to about 0.1 % on
+#: the truncated cylinder (tests/test_bem3d_green.py asserts 0.5 % for k d >= 0.5), and Delhommeau is the
+#: cheaper where panels are small against the depth: on the 0.1 m cylinder (2176 panels) the FinGreen3D route
+#: costs 2.5-3 x Delhommeau at d/T = 2 and 6-7 x at d/T = 10 (pairs closer than 0.05 d go to the kernel's costly
+#: Pidcock range), while on the paper D barge in 10 m (3.33 m panels) it is 1.2-1.5 x cheaper
+#: (benchmarks/finite_depth.py).  (At k d = 13.6 on a 4 x 4 x 2 m box both meet the deep-water solve to 1e-3.)
 KD_SWITCH = 1.0
 
 #: Panels whose centre is closer than this many panel radii to the collocation point are integrated with
