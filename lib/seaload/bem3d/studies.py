@@ -814,31 +814,27 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
                     lab = f"{lab}, {s}" if lab else str(s)
                 ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
                         **CURVE_STYLES.get(str(s), {}))
-        for ref in reference:
-            _plot_reference(ax, ref, x, family_dim, colours)
+        ref_lines = [_plot_reference(ax, ref, x, family_dim, colours) for ref in reference]
+        if ref_lines and ax is not axes[0]:   # name the reference curves where they are drawn
+            ax.legend(handles=ref_lines, fontsize=7)
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(xlabel or x)
     for ax in axes[n:]:
         ax.set_visible(False)
     if axes[0].get_legend_handles_labels()[0]:
         axes[0].legend(fontsize=7)
-    for ax in axes[1:n]:   # reference lines named on the panels that carry them
-        labelled = [h for h, lab in zip(*ax.get_legend_handles_labels()) if lab and not lab.startswith("_")]
-        if labelled:
-            ax.legend(handles=labelled, fontsize=7)
     return fig, axes
 
 
 def _plot_reference(ax, ref, x, family_dim, colours):
-    """Dotted reference curves (one per family value when ``ref`` has the family dimension)."""
+    """Dotted reference curves (one per family value when ``ref`` has the family dimension); the first line."""
     label = ref.attrs.get("long_name", "reference")
     if family_dim and family_dim in ref.dims:
-        for fi in range(ref.sizes[family_dim]):
-            sub = ref.isel({family_dim: fi})
-            ax.plot(sub[x].values, sub.values, ":", lw=1.0, color=colours[fi % len(colours)],
-                    label=label if fi == 0 else None)
-    else:
-        ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)
+        lines = [ax.plot(ref.isel({family_dim: fi})[x].values, ref.isel({family_dim: fi}).values, ":", lw=1.0,
+                         color=colours[fi % len(colours)], label=label if fi == 0 else None)[0]
+                 for fi in range(ref.sizes[family_dim])]
+        return lines[0]
+    return ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)[0]
 
 
 #: Reference curves of the long-wave limits are drawn up to this k d (beyond, they are no limit of anything).
