@@ -20,7 +20,7 @@ from .bodies import (
     swath,
 )
 from .solve import solve_body, make_solver, make_green_function, check_kd, ResolutionWarning, MIN_KD, MIN_PANELS_PER_WAVELENGTH
-from .green import FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
+from .green import FiniteDepthGreenFunction
 from .limits import (
     long_wave_heave_damping,
     long_wave_heave_added_mass_slope,
@@ -35,7 +35,6 @@ __all__ = [
     "make_solver",
     "make_green_function",
     "FiniteDepthGreenFunction",
-    "MIN_KD_FINITE_DEPTH",
     "long_wave_heave_damping",
     "long_wave_heave_added_mass_slope",
     "long_wave_heave_force",

@@ -564,8 +564,8 @@ def truncated_cylinder(radius, draft, *, panel_size, clustering=0.6, lid=False, 
         raise ValueError(f"clustering must be in [0, 1], got {clustering!r}")
     if np.isfinite(water_depth) and water_depth <= draft:
         raise ValueError(f"water_depth = {water_depth:g} m is not deeper than the draft {draft:g} m")
-    # the first panel away from the waterline / axis is the largest; dividing the length by the mean
-    # spacing (1 - clustering/pi... ) keeps it near panel_size
+    # the panels next to the waterline and the axis are the largest (the node spacing shrinks towards the
+    # corner): divide by the mean spacing factor of _clustered, 1 - clustering (1 - 2/pi), with a margin
     mean_factor = 1.0 - clustering * (1.0 - 2.0 / np.pi)
     n_side = max(2, int(np.ceil(draft / panel_size / mean_factor * (1.0 + 0.5 * clustering))))
     n_bottom = max(2, int(np.ceil(radius / panel_size / mean_factor * (1.0 + 0.5 * clustering))))

@@ -841,7 +841,7 @@ def _plot_reference(ax, ref, x, family_dim, colours):
 LIMIT_KD_MAX = 0.5
 
 
-def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
+def long_wave_limits(ds, *, g=PAPER_D["g"]):
     """The k d -> 0 limits of :mod:`seaload.bem3d.limits` on the grid of a :func:`depth_series`, as reference curves.
 
     Parameters
@@ -849,29 +849,23 @@ def long_wave_limits(ds, barge, *, rho=PAPER_D["rho"], g=PAPER_D["g"]):
     ds : xarray.Dataset
         From :func:`depth_series` over ``omega`` (dimensions ``water_depth``, ``omega``); infinite depths are
         dropped (no long-wave limit there).
-    barge : Barge
-        For the waterplane area.
 
     Returns
     -------
     xarray.Dataset
-        On (water_depth, omega): ``surge_rao`` (1 / tanh k d, m/m), ``heave_rao`` (1, m/m), ``heave_damping``
-        (rho omega A_wp^2 / (4 d), kg/s), ``heave_force`` (rho g A_wp, N/m), each with a ``long_name``;
-        NaN where k d > :data:`LIMIT_KD_MAX`.
+        On (water_depth, omega): ``surge_rao`` (1 / tanh k d, m/m) and ``heave_rao`` (1, m/m), each with a
+        ``long_name``; NaN where k d > :data:`LIMIT_KD_MAX`.  (The coefficients' limits are in
+        :mod:`seaload.bem3d.limits`.)
     """
     from . import limits
     depths = [float(d) for d in ds.water_depth.values if np.isfinite(d)]
-    awp = barge.length * barge.beam
     w = ds.omega.values
-    rows = {name: [] for name in ("surge_rao", "heave_rao", "heave_damping", "heave_force")}
+    rows = {name: [] for name in ("surge_rao", "heave_rao")}
     for d in depths:
         rows["surge_rao"].append(limits.long_wave_surge_rao(w, d, g=g))
         rows["heave_rao"].append(np.ones_like(w))
-        rows["heave_damping"].append(limits.long_wave_heave_damping(w, awp, d, rho=rho))
-        rows["heave_force"].append(np.full_like(w, limits.long_wave_heave_force(awp, rho=rho, g=g)))
     coords = {"water_depth": depths, "omega": w}
-    texts = {"surge_rao": ("long-wave limit 1/tanh kd", "m/m"), "heave_rao": ("long-wave limit 1", "m/m"),
-             "heave_damping": ("long-wave limit ρωA_wp²/(4d)", "kg/s"), "heave_force": ("long-wave limit ρgA_wp", "N/m")}
+    texts = {"surge_rao": ("long-wave limit 1/tanh kd", "m/m"), "heave_rao": ("long-wave limit 1", "m/m")}
     kd = np.array([wavenumber(w, d, g=g) * d for d in depths])
     out = xr.Dataset({name: (("water_depth", "omega"), np.where(kd <= LIMIT_KD_MAX, np.array(v), np.nan))
                       for name, v in rows.items()}, coords=coords)
