@@ -38,7 +38,7 @@ import numpy as np
 import xarray as xr
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..io import finalize_dataset
+from ..io import combined_provenance, finalize_dataset
 from ..motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
 from ..waves import wavenumber
 from .bodies import box_barge
@@ -459,7 +459,7 @@ def _mass_assumptions():
 # --------------------------------------------------------------------------
 
 def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_methods=("near_field", "far_field"),
-                near_field_wave_direction=None, rho=PAPER_D["rho"], g=PAPER_D["g"],
+                near_field_wave_direction=None, middle_field_n_theta=None, rho=PAPER_D["rho"], g=PAPER_D["g"],
                 roll_damping_fraction=PAPER_D["roll_damping_fraction"]):
     """Motions and mean drift forces of a free-floating paper D barge (3D, :mod:`seaload.drift`).
 
@@ -492,6 +492,9 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         near field is evaluated (default all): it costs a second solve and
         about one velocity evaluation of the whole mesh per frequency and
         direction.  Elsewhere its values are NaN.
+    middle_field_n_theta : int, optional
+        Directions on the middle field's control cylinder
+        (:func:`seaload.drift.middle_field_drift`; default its own).
     rho, g, roll_damping_fraction : float
 
     Returns
@@ -525,7 +528,7 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
             forces.append(drift.far_field_drift(sol, xi).drift_force)
             continue
         if name == "middle_field":
-            forces.append(drift.middle_field_drift(sol, xi).drift_force)
+            forces.append(drift.middle_field_drift(sol, xi, n_theta=middle_field_n_theta).drift_force)
             continue
         nf_beta, sub_xi = beta, xi
         if near_field_wave_direction is not None:
@@ -553,8 +556,8 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
                  "nb_hull_panels": int(body.mesh.nb_faces), "nb_lid_panels": int(body.lid_mesh.nb_faces)}
     return finalize_dataset(out, method="3d", parameters={
         "barge": barge.parameters(), "omega": omega, "wave_direction": beta, "water_depth": float(water_depth),
-        "panel_size": float(panel_size), "drift_methods": list(drift_methods), "rho": rho, "g": g,
-        "roll_damping_fraction": roll_damping_fraction})
+        "panel_size": float(panel_size), "drift_methods": list(drift_methods), "middle_field_n_theta": middle_field_n_theta,
+        "rho": rho, "g": g, "roll_damping_fraction": roll_damping_fraction})
 
 
 def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["g"], **kwargs):
@@ -580,7 +583,9 @@ def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["
     out = out.assign_coords(water_depth=np.asarray(water_depths, float),
                             depth_over_half_beam=("water_depth", np.asarray(water_depths, float) / barge.half_beam))
     out["water_depth"].attrs = {"long_name": "Water depth", "units": "m"}
-    return finalize_dataset(out, method=parts[0].attrs.get("method"))
+    out["depth_over_half_beam"].attrs = {"long_name": "Water depth / half-beam d/a", "units": "1"}
+    parameters, method = combined_provenance({f"water_depth={float(d):g}": p for d, p in zip(water_depths, parts)})
+    return finalize_dataset(out, method=method, parameters=parameters)
 
 
 # --------------------------------------------------------------------------
