@@ -1,6 +1,7 @@
 """Dataset schema: exact netCDF round trip, atomic writes, provenance, cache keys."""
 
 import hashlib
+import json
 import os
 
 import numpy as np
@@ -25,7 +26,7 @@ def _example():
 
 
 def test_round_trip_exact(tmp_path):
-    ds = sio.finalize_dataset(_example(), parameters={"beam": 2.0, "depth": np.inf, "n": 3})
+    ds = sio.finalize_dataset(_example(), parameters={"beam": 2.0, "depth": np.inf, "n": 3}, method="test")
     path = sio.save_dataset(ds, tmp_path / "x.nc")
     back = sio.load_dataset(path)
     # values, complex numbers, string dofs and the attrs come back bit for bit
@@ -36,7 +37,7 @@ def test_round_trip_exact(tmp_path):
 def test_capytaine_reads_our_layout(tmp_path):
     from capytaine.io.xarray import merge_complex_values
 
-    ds = sio.finalize_dataset(_example())
+    ds = sio.finalize_dataset(_example(), parameters={}, method="test")
     path = sio.save_dataset(ds, tmp_path / "x.nc")
     raw = xr.open_dataset(path, engine="h5netcdf").load()
     merged = merge_complex_values(raw)  # Capytaine's own inverse of its split
@@ -44,7 +45,7 @@ def test_capytaine_reads_our_layout(tmp_path):
 
 
 def test_same_inputs_same_bytes(tmp_path):
-    ds = sio.finalize_dataset(_example(), parameters={"a": 1})
+    ds = sio.finalize_dataset(_example(), parameters={"a": 1}, method="test")
     a = sio.save_dataset(ds, tmp_path / "a.nc")
     b = sio.save_dataset(ds, tmp_path / "b.nc")
     assert hashlib.sha256(a.read_bytes()).digest() == hashlib.sha256(b.read_bytes()).digest()
@@ -65,7 +66,7 @@ def test_attrs_from_table_and_no_wall_clock():
 
 
 def test_interrupted_write_leaves_no_file(tmp_path, monkeypatch):
-    ds = sio.finalize_dataset(_example())
+    ds = sio.finalize_dataset(_example(), parameters={}, method="test")
 
     def boom(self, *args, **kwargs):
         with open(args[0], "wb") as f:
@@ -92,6 +93,30 @@ def test_load_rejects_foreign_files(tmp_path):
 def test_save_requires_finalised():
     with pytest.raises(ValueError, match="finalize_dataset"):
         sio.save_dataset(_example(), "unused.nc")
+
+
+def test_save_requires_provenance_and_named_dimensions(tmp_path):
+    # a dataset without its inputs or its method cannot be traced back to what produced it
+    with pytest.raises(ValueError, match="parameters"):
+        sio.save_dataset(sio.finalize_dataset(_example(), method="test"), tmp_path / "x.nc")
+    with pytest.raises(ValueError, match="method"):
+        sio.save_dataset(sio.finalize_dataset(_example(), parameters={}), tmp_path / "x.nc")
+    indexed = _example().rename(omega="i")
+    with pytest.raises(ValueError, match="meaningful name"):
+        sio.save_dataset(sio.finalize_dataset(indexed, parameters={}, method="test"), tmp_path / "x.nc")
+    assert not (tmp_path / "x.nc").exists()
+
+
+def test_stacked_studies_keep_every_part_provenance():
+    from seaload.sections.studies import combine_cases
+
+    a = sio.finalize_dataset(_example(), parameters={"beam": 2.0}, method="2D bem")
+    b = sio.finalize_dataset(_example(), parameters={"beam": 3.0, "depth": 10.0}, method="2D eigenfunction")
+    c = sio.finalize_dataset(_example(), parameters={"beam": 4.0}, method="2D bem")
+    out = combine_cases({"a": a, "b": b, "c": c})
+    assert json.loads(out.attrs["parameters"]) == {"a": {"beam": 2.0}, "b": {"beam": 3.0, "depth": 10.0},
+                                                   "c": {"beam": 4.0}}
+    assert out.attrs["method"] == "2D bem + 2D eigenfunction"
 
 
 def test_cache_computes_once_and_keys_on_every_parameter(tmp_path):
@@ -149,7 +174,7 @@ def test_any_damage_of_the_values_is_a_value_error(tmp_path):
     # payload checksum); measured on 200 flips: 147 ValueError, 53 identical (flips in padding or unused bytes)
     import random
 
-    ds = sio.finalize_dataset(_example())
+    ds = sio.finalize_dataset(_example(), parameters={}, method="test")
     raw = sio.save_dataset(ds, tmp_path / "base.nc").read_bytes()
     rng = random.Random(1)
     for i in range(60):
@@ -169,7 +194,7 @@ def test_any_damage_of_the_values_is_a_value_error(tmp_path):
 def test_changed_value_fails_the_checksum(tmp_path):
     import h5py
 
-    path = sio.save_dataset(sio.finalize_dataset(_example()), tmp_path / "x.nc")
+    path = sio.save_dataset(sio.finalize_dataset(_example(), parameters={}, method="test"), tmp_path / "x.nc")
     with h5py.File(path, "r+") as f:
         name = next(k for k in f if k == "added_mass")
         f[name][(0,) * f[name].ndim] += 1e-9
@@ -248,9 +273,19 @@ def test_concurrent_runs_of_one_cached_solve_compute_once(tmp_path):
         def compute():
             pathlib.Path({str(tmp_path)!r}, uuid.uuid4().hex + ".call").touch()
             time.sleep(2.0)
-            return xr.Dataset({{"x": ("i", np.arange(3.0))}})
+            return xr.Dataset({{"x": ("sample", np.arange(3.0))}})
         print(float(cached("toy", {{"a": 1}}, compute, cache_dir={str(tmp_path / "cache")!r}).x.sum()))
     """)
     procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True) for _ in range(2)]
     outs = [p.communicate(timeout=120)[0].strip() for p in procs]
     assert outs == ["3.0", "3.0"] and len(list(tmp_path.glob("*.call"))) == 1
+
+
+def test_per_length_units_of_2d_datasets():
+    # a section's coefficients are per metre of length: the 3D units would mislabel them by a factor of metres
+    ds2d = sio.finalize_dataset(_example().assign_attrs(per_unit_length=1), parameters={}, method="test")
+    ds3d = sio.finalize_dataset(_example(), parameters={}, method="test")
+    assert ds2d.added_mass.attrs["units"].startswith("kg/m, kg m/m or kg m^2/m")
+    assert ds2d.excitation_force.attrs["units"].startswith("N/m^2")
+    assert ds3d.added_mass.attrs["units"].startswith("kg, kg m or kg m^2")
+    assert ds3d.excitation_force.attrs["units"].startswith("N/m or N m/m")

@@ -317,7 +317,8 @@ def dispersion_table(omega, water_depth, g=G):
         },
         coords={"omega": omega, "water_depth": depth, "g": g},
     )
-    return finalize_dataset(ds)
+    return finalize_dataset(ds, method="linear (Airy) wave theory",
+                            parameters={"omega": omega, "water_depth": depth, "g": g})
 
 
 def kinematics_profile(omega, water_depth, n_z=50, g=G):
@@ -354,4 +355,5 @@ def kinematics_profile(omega, water_depth, n_z=50, g=G):
         coords={"omega": omega, "z_over_depth": s, "water_depth": water_depth, "g": g},
     )
     ds["z_over_depth"].attrs = {"long_name": "z / depth" if np.isfinite(water_depth) else "z / longest wavelength", "units": "1"}
-    return finalize_dataset(ds)
+    return finalize_dataset(ds, method="linear (Airy) wave theory",
+                            parameters={"omega": omega, "water_depth": water_depth, "n_z": int(n_z), "g": g})

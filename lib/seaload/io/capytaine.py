@@ -43,7 +43,8 @@ def from_capytaine(ds, *, parameters=None, method="capytaine"):
     ds : xarray.Dataset
         Capytaine's output, complex values merged (:func:`capytaine.io.xarray.merge_complex_values`).
     parameters : dict, optional
-        Inputs to record in ``attrs["parameters"]``.
+        Inputs to record in ``attrs["parameters"]``; default Capytaine's own
+        attrs (its version and solver settings), wall-clock ones left out.
     method : str, default "capytaine"
         ``attrs["method"]``.
 
@@ -59,6 +60,8 @@ def from_capytaine(ds, *, parameters=None, method="capytaine"):
         raise ValueError("not a Capytaine dataset (no capytaine_version attr, set by capytaine.assemble_dataset)")
     out = _plain_coords(ds)
     out.attrs = {k: v for k, v in out.attrs.items() if k not in WALL_CLOCK_ATTRS}
+    if parameters is None:
+        parameters = {"capytaine_attrs": dict(out.attrs)}
     return finalize_dataset(out, parameters=parameters, method=method)
 
 

@@ -108,8 +108,9 @@ def finalize_dataset(ds, *, parameters=None, method=None):
     from .. import __version__
 
     ds = ds.copy()
+    per_length = bool(int(ds.attrs.get("per_unit_length", 0)))
     for name in list(ds.variables):
-        table = attrs_for(name)
+        table = attrs_for(name, per_unit_length=per_length)
         for key, value in table.items():
             ds[name].attrs.setdefault(key, value)
     for key in WALL_CLOCK_ATTRS:
@@ -123,6 +124,31 @@ def finalize_dataset(ds, *, parameters=None, method=None):
     if parameters is not None:
         ds.attrs["parameters"] = canonical_json(parameters)
     return ds
+
+
+#: Provenance attrs that :func:`save_dataset` requires on every dataset it writes.
+PROVENANCE_ATTRS = ("parameters", "method", "git_commit", "seaload_version")
+
+
+def combined_provenance(parts):
+    """``(parameters, method)`` of a dataset stacked from ``{name: dataset}``.
+
+    ``parameters`` maps each part's name to its own ``attrs["parameters"]``
+    (decoded JSON, ``None`` where a part has none); ``method`` is the parts'
+    distinct methods in order, joined by ``" + "``.  Used by every function
+    that stacks studies into one dataset, so that no stacking loses the
+    inputs of a part.
+    """
+    import json
+
+    parameters, methods = {}, []
+    for name, part in parts.items():
+        raw = part.attrs.get("parameters")
+        parameters[str(name)] = json.loads(raw) if isinstance(raw, str) else raw
+        method = part.attrs.get("method")
+        if method is not None and str(method) not in methods:
+            methods.append(str(method))
+    return parameters, " + ".join(methods) if methods else None
 
 
 def _netcdf_attrs(attrs):
@@ -154,6 +180,7 @@ def _separate_complex(ds):
             has_complex = True
     if has_complex:
         ds = ds.assign_coords(complex=["re", "im"])
+        ds["complex"].attrs = attrs_for("complex")
     for name in list(ds.coords):
         if np.iscomplexobj(ds[name].values):
             raise ValueError(f"complex coordinate {name!r} cannot be written; make it a data variable")
@@ -215,7 +242,8 @@ def save_dataset(ds, path):
     Parameters
     ----------
     ds : xarray.Dataset
-        A dataset finalised with :func:`finalize_dataset`.
+        A dataset finalised with :func:`finalize_dataset`, with the provenance
+        attrs :data:`PROVENANCE_ATTRS` and named dimensions (else ValueError).
     path : str or pathlib.Path
         Target file, conventionally ``seaload.paths.DATA / "<notebook stem>.nc"``.
 
@@ -227,6 +255,14 @@ def save_dataset(ds, path):
     path = Path(path)
     if SCHEMA_ATTR not in ds.attrs:
         raise ValueError("save_dataset expects a dataset passed through seaload.io.finalize_dataset")
+    missing = [key for key in PROVENANCE_ATTRS if key not in ds.attrs]
+    if missing:
+        raise ValueError(f"save_dataset: the dataset has no {', '.join(missing)} attr(s); pass parameters= and method= "
+                         "to seaload.io.finalize_dataset (stacked studies: seaload.io.combined_provenance)")
+    unnamed = [dim for dim in ds.dims if str(dim) in ("i", "j", "k", "n") or str(dim).startswith("dim_")]
+    if unnamed:
+        raise ValueError(f"save_dataset: dimension(s) {unnamed} have no meaningful name; rename them after the "
+                         "quantity they index")
     path.parent.mkdir(parents=True, exist_ok=True)
     out = _separate_complex(ds)
     out.attrs = _netcdf_attrs(out.attrs)

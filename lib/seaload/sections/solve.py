@@ -29,7 +29,7 @@ LOG = logging.getLogger(__name__)
 DOFS_2D = ("Sway", "Heave", "Roll")
 BEAM_SEAS = np.pi / 2
 
-__all__ = ["solve_section", "DOFS_2D", "BEAM_SEAS", "rectangle_dimensions", "IrregularFrequencyWarning",
+__all__ = ["solve_section", "section_parameters", "DOFS_2D", "BEAM_SEAS", "rectangle_dimensions", "IrregularFrequencyWarning",
            "IRREGULAR_WARNING_RATIO"]
 
 #: Without irregular-frequency removal, frequencies at or above this fraction of the first predicted
@@ -150,6 +150,12 @@ _HULL_ATTRS = {
 }
 
 
+def section_parameters(section):
+    """The inputs of a :class:`~seaload.sections.geometry.Section` that determine its panels (for ``attrs["parameters"]``)."""
+    return {"section": section.name, "hulls": [h.outline for h in section.hulls], "n_panels": section.n_panels,
+            "panel_size": section.panel_size, "tolerance": section.tolerance if section.automatic else None}
+
+
 def solve_section(section, omega, *, water_depth=np.inf, method="bem", irregular_frequency_removal=None,
                   rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0), n_modes=30):
     """Added mass, damping and beam-sea exciting forces of a 2D section, per unit length.
@@ -241,8 +247,6 @@ def solve_section(section, omega, *, water_depth=np.inf, method="bem", irregular
     ds["excitation_force"] = ds.Froude_Krylov_force + ds.diffraction_force
     ds.attrs.update(per_unit_length=1, section=section.name, reference_point=str(list(map(float, reference_point))),
                     irregular_frequency_removal=int(removal), panel_size=panel_size)
-    parameters = {"section": section.name, "hulls": [h.outline for h in section.hulls], "n_panels": section.n_panels,
-                  "panel_size": section.panel_size, "tolerance": section.tolerance if section.automatic else None,
-                  "method": method, "water_depth": water_depth, "irregular_frequency_removal": removal, "rho": rho, "g": g,
+    parameters = {**section_parameters(section), "method": method, "water_depth": water_depth, "irregular_frequency_removal": removal, "rho": rho, "g": g,
                   "reference_point": list(reference_point), "n_modes": n_modes if method == "eigenfunction" else None}
     return finalize_dataset(ds, parameters=parameters, method=f"2D {method}")

@@ -10,10 +10,10 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..io import finalize_dataset
+from ..io import combined_provenance, finalize_dataset
 from .irregular import equivalent_rectangle_estimate, irregular_frequencies
 from .nondim import nondimensional_coefficients
-from .solve import IrregularFrequencyWarning, solve_section
+from .solve import IrregularFrequencyWarning, section_parameters, solve_section
 
 ABSCISSAE = {
     # name: (omega from x and L, x from omega and L, label)
@@ -50,8 +50,8 @@ def irregular_frequency_study(section, x, *, abscissa, length, roll_length, wate
     -------
     xarray.Dataset
         Non-dimensional ``added_mass``, ``radiation_damping`` on
-        (removal, i, influenced_dof, radiating_dof) with ``removal`` in
-        ["ordinary", "removed"] and coordinates ``x``(i), ``omega``(i); the
+        (removal, frequency_index, influenced_dof, radiating_dof) with ``removal`` in
+        ["ordinary", "removed"] and coordinates ``x``, ``omega`` on frequency_index; the
         predicted irregular frequencies ``irregular_x`` (interior eigenproblem)
         and ``eq24_x`` (paper A's equivalent-rectangle estimate), in x units.
     """
@@ -74,7 +74,11 @@ def irregular_frequency_study(section, x, *, abscissa, length, roll_length, wate
             ds = solve_section(section, omega, water_depth=water_depth, irregular_frequency_removal=removal, rho=rho, g=g)
         parts.append(nondimensional_coefficients(ds, volume=volume, roll_length=roll_length).drop_vars(["wavenumber", "wavelength", "period"]))
     out = xr.concat(parts, dim="removal").assign_coords(removal=["ordinary", "removed"])
-    out = out.rename(omega="i").assign_coords(i=np.arange(len(x)), x=("i", x), omega=("i", omega))
+    # the cases of a figure have different grids (refined at their own irregular frequencies): indexed, not on omega
+    out = out.rename(omega="frequency_index").assign_coords(frequency_index=np.arange(len(x)), x=("frequency_index", x),
+                                                            omega=("frequency_index", omega))
+    out["frequency_index"].attrs = {"long_name": "Index of the frequency on this case's grid", "units": "1"}
+    out["removal"].attrs = {"long_name": "Integral equation: ordinary or with irregular-frequency removal (lid)"}
     out["x"].attrs = {"long_name": text.replace("L", f"L") + f" (L = {length:g} m)", "units": "1"}
     out["omega"].attrs = {"long_name": "Angular frequency", "units": "rad/s"}
     eq24 = np.sort(np.concatenate([
@@ -83,19 +87,28 @@ def irregular_frequency_study(section, x, *, abscissa, length, roll_length, wate
     out["irregular_x"] = ("irregular", to_x(np.asarray(pred.omega), length, g), {"long_name": "Irregular frequency (interior eigenproblem)", "units": "1"})
     out["eq24_x"] = ("estimate", to_x(eq24, length, g), {"long_name": "Irregular frequency, paper A eq. (24)", "units": "1"})
     out = out.assign_coords(irregular=np.arange(out.sizes["irregular"]), estimate=np.arange(out.sizes["estimate"]))
+    out["irregular"].attrs = {"long_name": "Index of the predicted irregular frequency", "units": "1"}
+    out["estimate"].attrs = {"long_name": "Index of the eq. (24) estimate", "units": "1"}
     out.attrs.update(section=section.name, abscissa=abscissa, length=length, roll_length=roll_length)
-    return out
+    return finalize_dataset(out, method="2D panel method: ordinary and lid-modified integral equations", parameters={
+        **section_parameters(section), "x": x, "abscissa": abscissa, "length": length, "roll_length": roll_length,
+        "water_depth": water_depth, "n_predicted": n_predicted, "refine": refine, "g": g, "rho": rho})
 
 
 def combine_cases(studies):
-    """Stack ``{case name: study dataset}`` along a ``case`` dimension (outer join: missing values are NaN)."""
+    """Stack ``{case name: study dataset}`` along a ``case`` dimension (outer join: missing values are NaN).
+
+    Each case's ``parameters`` and ``method`` are kept (:func:`seaload.io.combined_provenance`).
+    """
     names = list(studies)
     ds = xr.concat([studies[n].drop_attrs(deep=False) for n in names], dim="case", join="outer", coords="different", compat="equals")
     ds = ds.assign_coords(case=names)
+    ds["case"].attrs = {"long_name": "Case"}
     abscissae = {n: studies[n].attrs["abscissa"] for n in names if "abscissa" in studies[n].attrs}
     if abscissae:
         ds.attrs["abscissae"] = str(abscissae)
-    return finalize_dataset(ds)
+    parameters, method = combined_provenance(studies)
+    return finalize_dataset(ds, parameters=parameters, method=method)
 
 
 def rectangle_depth_study(half_beam, draft, depth_ratios, *, ka=None, omega=None, methods=("bem", "eigenfunction"),
@@ -111,8 +124,9 @@ def rectangle_depth_study(half_beam, draft, depth_ratios, *, ka=None, omega=None
     -------
     xarray.Dataset
         ``added_mass``, ``radiation_damping`` (non-dimensional) and the
-        dimensional ``excitation_force`` on (solver, depth_ratio, i, ...), with
-        ``ka`` and ``omega`` coordinates on (depth_ratio, i).
+        dimensional ``excitation_force`` on (solver, depth_ratio,
+        frequency_index, ...), with ``ka`` and ``omega`` coordinates on
+        (depth_ratio, frequency_index).
     """
     from .geometry import rectangle
 
@@ -138,8 +152,9 @@ def rectangle_depth_study(half_beam, draft, depth_ratios, *, ka=None, omega=None
                                irregular_frequency_removal=(method == "bem"))
             nd = nondimensional_coefficients(ds, volume=volume, roll_length=2 * half_beam)
             nd["excitation_force"] = ds.excitation_force.isel(wave_direction=0, drop=True)
-            nd = nd.drop_vars(["wavelength", "period", "water_depth"]).rename(omega="i")
-            nd = nd.assign_coords(i=np.arange(len(w)), omega=("i", w), ka=("i", ds.wavenumber.values * half_beam))
+            nd = nd.drop_vars(["wavelength", "period", "water_depth"]).rename(omega="frequency_index")
+            nd = nd.assign_coords(frequency_index=np.arange(len(w)), omega=("frequency_index", w),
+                                  ka=("frequency_index", ds.wavenumber.values * half_beam))
             per_depth.append(nd.drop_vars("wavenumber"))
         per_method.append(xr.concat(per_depth, dim="depth_ratio", coords="different", compat="equals"))
     # the dimension is "solver", not "method": Dataset.sel(method=...) is xarray's fill-method keyword
@@ -148,6 +163,9 @@ def rectangle_depth_study(half_beam, draft, depth_ratios, *, ka=None, omega=None
     out["ka"].attrs = {"long_name": "ka (a half-beam)", "units": "1"}
     out["omega"].attrs = {"long_name": "Angular frequency", "units": "rad/s"}
     out["depth_ratio"].attrs = {"long_name": "Water depth / draft d/h", "units": "1"}
-    return finalize_dataset(out, parameters={"half_beam": half_beam, "draft": draft, "depth_ratios": depth_ratios,
+    out["solver"].attrs = {"long_name": "2D solver"}
+    out["frequency_index"].attrs = {"long_name": "Index of the frequency (ka or omega grid, as given)", "units": "1"}
+    return finalize_dataset(out, method=" + ".join(f"2D {m}" for m in methods), parameters={
+                                 "half_beam": half_beam, "draft": draft, "depth_ratios": depth_ratios,
                                              "ka": ka, "omega": omega, "methods": list(methods), "n_panels": n_panels,
                                              "n_modes": n_modes, "rho": rho, "g": g})

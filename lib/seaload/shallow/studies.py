@@ -461,16 +461,13 @@ def without_timings(ds):
 def combine_studies(studies):
     """Stack ``{case name: compare_methods result}`` along ``case`` (outer join) for one dataset on disk.
 
-    Uses :func:`seaload.sections.studies.combine_cases` (which drops the
-    per-case attrs, the timings with them); each case's ``parameters`` are
-    kept in ``attrs["parameters"]`` as ``{case: parameters}``.
+    :func:`seaload.sections.studies.combine_cases`: the per-case attrs (the
+    timings with them) are dropped, each case's ``parameters`` and ``method``
+    kept as ``{case: parameters}``.
     """
-    from ..io import canonical_json
     from ..sections.studies import combine_cases
 
-    out = combine_cases(studies)
-    out.attrs["parameters"] = canonical_json({name: ds.attrs.get("parameters") for name, ds in studies.items()})
-    return out
+    return combine_cases(studies)
 
 
 #: paper A's non-dimensional responses (CASES.md A.4 item 9): long_name, units (translations, rotations)

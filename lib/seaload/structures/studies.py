@@ -43,7 +43,7 @@ import xarray as xr
 
 from ..bem3d.solve import quiet_loggers
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..io import finalize_dataset
+from ..io import combined_provenance, finalize_dataset
 from ..loads import LOADS
 from ..sections.split import HULLS, SPLITS, diffraction_split
 from ..spectra import significant_response_curve
@@ -303,7 +303,10 @@ def combine_paper_c(draughts, section=None, short_term=None):
     merged = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="override")
     if short_term is not None:
         merged.attrs.update(short_term_heading_deg=short_term.attrs["heading_deg"], short_term_hs=short_term.attrs["hs"])
-    return finalize_dataset(merged)
+    named = {**draughts, **({"section": section} if section is not None else {}),
+             **({"short_term": short_term} if short_term is not None else {})}
+    parameters, method = combined_provenance(named)
+    return finalize_dataset(merged, parameters=parameters, method=method)
 
 
 def peak_wavelength_ratio(da, *, lambda_over_L_range=None):
