@@ -56,12 +56,13 @@ Linton, C. M. (1999) Rapidly convergent representations for Green's functions fo
 Laplace's equation. Proc. R. Soc. A 455, 1767-1797.
 """
 
-import ctypes
-import types
+import types as _pytypes
 from importlib import import_module
 
+import llvmlite.binding as llvm_binding
 import numba
 import numpy as np
+from numba import types
 from numba.extending import get_cython_function_address
 import capytaine as cpt
 from capytaine.green_functions.abstract_green_function import AbstractGreenFunction
@@ -93,18 +94,21 @@ NEAR_FIELD_RADII = 4.0
 #: Smallest R / d handed to the kernel (the lower end of its Pidcock range, just above 5e-4).
 LINTON_CLAMP = 5.0001e-4
 
+# The compiled kernels below call FinGreen3D (inside Capytaine's Fortran library) and scipy's Bessel functions
+# by *symbol name* (numba ExternalFunction), with the symbols registered in LLVM at import: unlike ctypes
+# pointers, a call by name survives numba's on-disk cache (ctypes addresses change from process to process),
+# so the kernels compile once per machine instead of 25-37 s in every process.
 _FORTRAN = import_module("capytaine.green_functions.Delhommeau_float64")
-_LIB = ctypes.CDLL(_FORTRAN.__file__)
-_ROUTINE = _LIB.__fingreen3d_module_MOD_fingreen3d_routine
-_ROUTINE.restype = None
-_ROUTINE.argtypes = [ctypes.c_void_p] * 8  # RR, ZF, ZP, V, WVN(NK), NK, H, GRN(3): Fortran, all by reference
+llvm_binding.load_library_permanently(_FORTRAN.__file__)
+#: RR, ZF, ZP, V, WVN(NK), NK, H, GRN(3): Fortran, all by reference (addresses passed as integers)
+_ROUTINE = types.ExternalFunction("__fingreen3d_module_MOD_fingreen3d_routine", types.void(*[types.intp] * 8))
 
 
-
-def _cython_special(name, nargs=1):
-    """A scipy.special scalar function (double -> double) callable from numba (scipy's cython_special)."""
-    addr = get_cython_function_address("scipy.special.cython_special", name)
-    return ctypes.CFUNCTYPE(ctypes.c_double, *([ctypes.c_double] * nargs))(addr)
+def _cython_special(name):
+    """A scipy.special scalar function (double -> double) callable by name from cached numba code."""
+    symbol = f"seaload_scipy_special_{name}"
+    llvm_binding.add_symbol(symbol, get_cython_function_address("scipy.special.cython_special", name))
+    return types.ExternalFunction(symbol, types.float64(types.float64))
 
 
 _J0, _J1, _Y0, _Y1 = (_cython_special(n) for n in ("j0", "j1", "y0", "y1"))
@@ -121,7 +125,7 @@ SERIES_CUTOFF = 40.0
 NB_SERIES_ROOTS = int(np.ceil(SERIES_CUTOFF / (np.pi * R_SERIES))) + 2
 
 
-@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+@numba.njit(cache=True)
 def _series(grn, r, zf, zp, roots):
     """John's (1950) eigenfunction series for G_w, dG_w/dR, dG_w/dz, in units of the depth (d = 1).
 
@@ -164,7 +168,7 @@ def _series(grn, r, zf, zp, roots):
     grn[2] = gz + d1 / r1**3 + d2 / r2**3
 
 
-@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+@numba.njit(cache=True)
 def _kernel(scalars, roots, nk, grn, r, zf, zp):
     """One call of ``fingreen3d_routine(RR, ZF, ZP, V, WVN, NK, H, GRN)`` in units of the depth.
 
@@ -200,7 +204,7 @@ def _kernel_inputs(wavenumber, water_depth):
     return np.array([0.0, 0.0, 0.0, nu * d, 1.0, d]), dispersion_roots(wavenumber, d, n) * d
 
 
-@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+@numba.njit(cache=True)
 def _wave_part_points(r, zf, zp, scalars, roots):
     n = r.size
     out = np.empty((n, 3), np.complex128)
@@ -248,7 +252,7 @@ def wave_part(r, z, zeta, wavenumber, water_depth):
     return tuple(out[:, i].reshape(shape) for i in range(3))
 
 
-@numba.njit(cache=False)  # no cache: numba cannot cache functions holding ctypes pointers
+@numba.njit(cache=True)
 def _wave_matrices(points, dot_normals, quad_points, quad_weights, centers, radii, areas, scalars, roots,
                    adjoint, early, near):
     """-1/(4 pi) times the panel integrals of G_w and of its gradient (Capytaine's S and K conventions).
@@ -351,7 +355,7 @@ def _bottom_image(mesh, water_depth):
     points, weights = mesh.quadrature_points
     normals = np.array(mesh.faces_normals, float)
     normals[:, 2] *= -1.0
-    return types.SimpleNamespace(
+    return _pytypes.SimpleNamespace(
         vertices=_mirror_z(mesh.vertices, water_depth), faces=np.asarray(mesh.faces)[:, ::-1],
         faces_centers=_mirror_z(mesh.faces_centers, water_depth), faces_normals=normals,
         faces_areas=np.asarray(mesh.faces_areas), faces_radiuses=np.asarray(mesh.faces_radiuses),
