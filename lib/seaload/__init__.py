@@ -22,13 +22,15 @@ Motions, loads, drift
     (:mod:`seaload.drift`).
 Structures of the papers
     structure (:mod:`seaload.structures`: MSV, Simon Stevin, SWATH, GVA 4000).
+Frequency grids
+    resolve_peaks, peak_resolution (:mod:`seaload.grids`: refine a study's grid until every peak is resolved).
 Datasets
     finalize_dataset, save_dataset, load_dataset (:mod:`seaload.io`).
 Constants
     DEFAULTS, RIGID_BODY_DOFS.
 
 Subpackages are organised by physics concept: ``waves``, ``spectra``, ``sections``, ``strip``, ``bem3d``,
-``morison``, ``motions``, ``loads``, ``drift``, ``sweep``, ``io``, ``workbook`` (the notebook runner).
+``morison``, ``motions``, ``loads``, ``drift``, ``grids``, ``sweep``, ``io``, ``workbook`` (the notebook runner).
 """
 
 import os
@@ -64,9 +66,10 @@ _API = {
     **dict.fromkeys(("Strip", "StripHull", "prismatic", "strip_theory"), "strip"),
     "morison_model": "morison",
     "structure": "structures",
+    **dict.fromkeys(("peak_resolution", "resolve_peaks"), "grids"),
 }
 
-_SUBPACKAGES = ("bem3d", "constants", "drift", "hybrid", "io", "loads", "morison", "motions", "paths", "plotting",
+_SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "paths", "plotting",
                 "sections", "shallow", "spectra", "strip", "structures", "sweep", "waves", "workbook")
 
 __all__ = sorted(_API)
