@@ -185,7 +185,9 @@ def test_peak_resolution_of_given_samples():
     da = xr.DataArray([[0.0, 1.0, 3.0, 2.0, 0.0], [0.0, 1.0, 3.0, np.nan, 0.0]], dims=("case", "omega"),
                       coords={"case": ["a", "b"], "omega": [1.0, 2.0, 3.0, 4.0, 5.0]}, name="v")
     out = peak_resolution(da)
-    assert out == [{"curve": "v[case=a]", "n_peaks": 1, "worst_ratio": 1.0 / 3.0, "at": 3.0}]  # b: peak next to NaN
+    # b: the NaN is dropped, the neighbours of 3 are 1 and the 0 at omega = 5 (an outer join's NaN, a removed spike)
+    assert out == [{"curve": "v[case=a]", "n_peaks": 1, "worst_ratio": 1.0 / 3.0, "at": 3.0},
+                   {"curve": "v[case=b]", "n_peaks": 1, "worst_ratio": 0.0, "at": 3.0}]
     reversed_order = da.isel(omega=slice(None, None, -1))  # sorted along the index coordinate first
     assert peak_resolution(reversed_order) == out
 
@@ -249,3 +251,16 @@ def test_twin_hull_gap_resonance_converges():
     assert abs(height / dense - 1) < 0.01
     assert float(abs(b33(ds.sel(omega=coarse))).max()) < 0.3 * dense  # the uniform coarse grid misses it by > 70 %
     assert peak_resolution(b33(ds))[0]["worst_ratio"] >= 0.75
+
+
+def test_curves_of_the_same_variable_are_told_apart():
+    """Two selections of one variable (``.sel(removal=...)``) are two curves: labelled by the scalar coordinate."""
+    def solve(w):
+        data = np.stack([np.abs(oscillator(w, 1.2345, 0.01)), np.abs(oscillator(w, 0.9, 0.02))])
+        return xr.Dataset({"b": (("removal", "omega"), data)}, coords={"removal": ["ordinary", "removed"], "omega": w})
+
+    ds = resolve_peaks(solve, COARSE, curves=lambda ds: [ds.b.sel(removal="ordinary"), ds.b.sel(removal="removed")])
+    r = record(ds)
+    assert r["converged"] and r["n_peaks"] == 2
+    labels = [p["curve"] for p in peak_resolution(ds, curves=lambda ds: [ds.b.sel(removal=m) for m in ("ordinary", "removed")])]
+    assert labels == ["b[removal=ordinary]", "b[removal=removed]"]

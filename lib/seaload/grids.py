@@ -24,11 +24,12 @@ are maxima below that floor.
 
 Peaks on a discontinuity
 ------------------------
-A jump in a curve (a step between two branches, a spike of a point the caller set to
-NaN) cannot be resolved by refinement: the neighbour on the low side stays low at any
-spacing.  Non-finite values split a curve into segments and a sample next to a
-non-finite one is never an interior maximum (so a removed irregular-frequency spike,
-set to NaN, is not counted).  A finite jump at a maximum makes :func:`resolve_peaks`
+A jump in a curve (a step between two branches) cannot be resolved by refinement: the neighbour on the low side stays low at any
+spacing.  Non-finite samples are dropped from a curve, so the neighbours of a sample
+are the nearest finite ones (datasets stacked from cases on different grids are NaN
+between each case's samples); a spike the caller removed by setting it to NaN is
+therefore not a maximum, and its finite neighbours are checked across the gap like
+any other samples.  A finite jump at a maximum makes :func:`resolve_peaks`
 bisect towards it until ``min_spacing``, ``max_points`` or ``max_rounds`` stops it and
 then warn with :class:`PeakResolutionWarning` naming the curve and the frequency;
 :func:`peak_resolution` reports its ratio (< ``neighbour_ratio``) like any other.  A
@@ -41,7 +42,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
-__all__ = ["resolve_peaks", "peak_resolution", "PeakResolutionWarning", "interior_maxima"]
+__all__ = ["resolve_peaks", "peak_resolution", "refinement_summary", "PeakResolutionWarning", "interior_maxima"]
 
 #: A peak that was never refined is accepted on the parabola estimate only if that estimate is below
 #: ``ESTIMATE_FRACTION * rtol``: for a Lorentzian sampled with both neighbours >= 0.75 of the peak, the
@@ -103,14 +104,27 @@ def _as_curve_list(selected, dim):
     return out
 
 
-def _slices(da, dim):
+def _distinct_scalar_coords(arrays):
+    """For each array, the 0-d coordinates (``removal="ordinary"`` left by a ``.sel``) that tell it apart from the
+    other arrays of the same name, as label text; '' for a name used once."""
+    out = []
+    for da in arrays:
+        same = [o for o in arrays if o.name == da.name]
+        keys = sorted({c for o in same for c in o.coords if o[c].ndim == 0})
+        varying = [c for c in keys if len({_plain(o[c].values[()]) if c in o.coords else None for o in same}) > 1]
+        out.append(", ".join(f"{c}={_plain(da[c].values[()])}" for c in varying if c in da.coords))
+    return out
+
+
+def _slices(da, dim, prefix=""):
     """(labels, values of shape (n_dim, n_curves), variable scale) of the 1-D slices of ``da`` along ``dim``."""
     other = [d for d in da.dims if d != dim]
     values = np.asarray(da.transpose(dim, *other).values, dtype=float).reshape(da.sizes[dim], -1)
     labels = []
     for index in np.ndindex(*[da.sizes[d] for d in other]):
-        sel = ", ".join(f"{d}={_plain(da[d].values[i]) if d in da.coords else i}" for d, i in zip(other, index))
-        labels.append(f"{da.name}[{sel}]" if sel else str(da.name))
+        parts = [prefix] if prefix else []
+        parts += [f"{d}={_plain(da[d].values[i]) if d in da.coords else i}" for d, i in zip(other, index)]
+        labels.append(f"{da.name}[{', '.join(parts)}]" if parts else str(da.name))
     finite = values[np.isfinite(values)]
     scale = float(np.max(np.abs(finite))) if finite.size else 0.0
     return labels, values, scale
@@ -166,18 +180,25 @@ def _parabola_correction(x, y, i):
     return float(-b * b / (4 * c) / y1)
 
 
-def _curve_set(ds, curves, dim, zero_tol):
-    """[(label, y)] of the curves of ``ds`` to resolve, ignoring zero curves; y ordered along ``dim``."""
+def _curve_set(ds, curves, dim, zero_tol, x):
+    """[(label, x, y, floor)] of the curves of ``ds`` to resolve: finite samples only, zero curves left out.
+
+    Non-finite samples are dropped, so that the neighbours of a sample are the nearest finite ones: a
+    dataset stacked from cases on different grids (outer join) is NaN between each case's own samples.
+    """
     selected = _default_curves(ds, dim) if curves is None else _as_curve_list(curves(ds), dim)
-    out = []
-    for da in selected:
-        labels, values, scale = _slices(da, dim)
+    out, seen = [], {}
+    for da, prefix in zip(selected, _distinct_scalar_coords(selected)):
+        labels, values, scale = _slices(da, dim, prefix)
         if scale == 0.0:
             continue
         for label, y in zip(labels, values.T):
-            finite = y[np.isfinite(y)]
-            if finite.size and np.max(finite) > zero_tol * scale:
-                out.append((label, y, zero_tol * scale))
+            # labels key the peaks from round to round: two curves must never share one
+            seen[label] = seen.get(label, 0) + 1
+            label = label if seen[label] == 1 else f"{label} #{seen[label]}"
+            finite = np.isfinite(y)
+            if finite.any() and np.max(y[finite]) > zero_tol * scale:
+                out.append((label, x[finite], y[finite], zero_tol * scale))
     return out
 
 
@@ -211,7 +232,8 @@ def peak_resolution(data, *, dim="omega", curves=None, zero_tol=1e-6):
         worst maximum).  A curve is resolved in issue 12's sense if
         ``worst_ratio >= 0.75``.  Curves without an interior maximum are not
         listed.  A jump at a maximum keeps its ratio below 1 at any spacing (see
-        the module notes); a sample next to NaN is not an interior maximum.
+        the module notes).  Non-finite samples are dropped: the neighbours of a
+        sample are the nearest finite ones.
     """
     if isinstance(data, xr.DataArray):
         data = data.to_dataset(name=data.name or "curve")
@@ -223,12 +245,12 @@ def peak_resolution(data, *, dim="omega", curves=None, zero_tol=1e-6):
         data = data.sortby(dim)
     x = data[dim].values if dim in data.coords else np.arange(data.sizes[dim])
     out = []
-    for label, y, floor in _curve_set(data, curves, dim, zero_tol):
+    for label, xc, y, floor in _curve_set(data, curves, dim, zero_tol, x):
         peaks = interior_maxima(y, floor)
         if peaks.size:
             ratios = _neighbour_ratios(y, peaks)
             k = int(np.argmin(ratios))
-            out.append({"curve": label, "n_peaks": int(peaks.size), "worst_ratio": float(ratios[k]), "at": _plain(x[peaks[k]])})
+            out.append({"curve": label, "n_peaks": int(peaks.size), "worst_ratio": float(ratios[k]), "at": _plain(xc[peaks[k]])})
     return out
 
 
@@ -236,15 +258,15 @@ def peak_resolution(data, *, dim="omega", curves=None, zero_tol=1e-6):
 # the refinement
 
 
-def _peak_table(x, curve_set):
-    """{label: [(x_peak, height, i)]} of the interior maxima of each curve on the grid x."""
-    return {label: [(x[i], y[i], i) for i in interior_maxima(y, floor)] for label, y, floor in curve_set}
+def _peak_table(curve_set):
+    """{label: [(x_peak, height)]} of the interior maxima of each curve."""
+    return {label: [(x[i], y[i]) for i in interior_maxima(y, floor)] for label, x, y, floor in curve_set}
 
 
-def _assess(x, curve_set, previous, rtol, neighbour_ratio):
-    """Every peak of the current grid with its ratio and height change; the unconverged ones' indices."""
+def _assess(curve_set, previous, rtol, neighbour_ratio):
+    """Every peak of the current grid with its ratio, height change and bracket (the abscissae either side)."""
     rows = []
-    for label, y, floor in curve_set:
+    for label, x, y, floor in curve_set:
         before = previous.get(label) if previous is not None else None
         for i in interior_maxima(y, floor):
             ratio = float(min(y[i - 1], y[i + 1]) / y[i])
@@ -252,28 +274,30 @@ def _assess(x, curve_set, previous, rtol, neighbour_ratio):
                 measured = 0.0  # first round: nothing to compare with; the parabola decides
             else:
                 # the same peak one round earlier: a maximum of this curve inside the current bracket
-                near = [(abs(xp - x[i]), h) for xp, h, _ in before if x[i - 1] <= xp <= x[i + 1]]
+                near = [(abs(xp - x[i]), h) for xp, h in before if x[i - 1] <= xp <= x[i + 1]]
                 measured = abs(y[i] - min(near)[1]) / y[i] if near else np.inf
             # both: two samples either side of the true peak can agree to 1e-4 while 3 % below it (seen on a
             # damped oscillator), which the parabola through the three samples shows
             estimate = _parabola_correction(x, y, i)
             converged = ratio >= neighbour_ratio and measured < rtol and estimate < ESTIMATE_FRACTION * rtol
             rows.append({"curve": label, "at": float(x[i]), "height": float(y[i]), "neighbour_ratio": ratio,
-                         "change": float(max(measured, estimate)), "converged": bool(converged), "i": int(i)})
+                         "change": float(max(measured, estimate)), "converged": bool(converged),
+                         "bracket": (float(x[i - 1]), float(x[i]), float(x[i + 1]))})
     return rows
 
 
-def _new_points(x, rows, min_spacing):
-    """Midpoints on both sides of every unconverged peak (worst first), skipping intervals below ``min_spacing``."""
+def _new_points(grid, rows, min_spacing):
+    """Midpoints on both sides of every unconverged peak (worst first), skipping intervals below ``min_spacing``
+    and values already on the ``grid`` (a midpoint between finite samples can be a sample the solver gave NaN)."""
     order = sorted((r for r in rows if not r["converged"]), key=lambda r: (r["neighbour_ratio"], -r["change"], r["at"], r["curve"]))
     points = []
     for r in order:
-        i = r["i"]
-        for a, b in ((x[i - 1], x[i]), (x[i], x[i + 1])):
+        left, mid, right = r["bracket"]
+        for a, b in ((left, mid), (mid, right)):
             if b - a > min_spacing:
                 points.append(0.5 * (a + b))
     # keep the worst-first order, drop repeats (peaks of several curves share brackets)
-    seen, unique = set(), []
+    seen, unique = set(grid.tolist()), []
     for p in points:
         if p not in seen:
             seen.add(p)
@@ -414,8 +438,8 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
     previous, stop = None, None
     for round_ in range(max_rounds + 1):
         x = ds[dim].values
-        curve_set = _curve_set(ds, curves, dim, zero_tol)
-        rows = _assess(x, curve_set, previous, rtol, neighbour_ratio)
+        curve_set = _curve_set(ds, curves, dim, zero_tol, x)
+        rows = _assess(curve_set, previous, rtol, neighbour_ratio)
         if all(r["converged"] for r in rows):
             break
         if round_ == max_rounds:
@@ -424,13 +448,13 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         points = _new_points(x, rows, min_spacing)
         room = int(max_points) - x.size
         if not points:
-            stop = f"min_spacing = {min_spacing:g}"
+            stop = f"min_spacing = {min_spacing:g} (or only already-solved values left to add)"
             break
         if room <= 0:
             stop = f"max_points = {max_points}"
             break
         points = points[:room]
-        previous = _peak_table(x, curve_set)
+        previous = _peak_table(curve_set)
         ds = _merge(ds, _solve_checked(solve, np.sort(points), dim, reference_attrs), dim)
         solves += 1
         added.append(len(points))
@@ -442,7 +466,7 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         "worst_neighbour_ratio": round(min((r["neighbour_ratio"] for r in rows), default=1.0), 4),
         "max_change": round(max((r["change"] for r in rows), default=0.0), 6),
         "rtol": rtol, "neighbour_ratio": neighbour_ratio, "stopped_by": stop,
-        "unresolved": [{k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items() if k not in ("i", "converged")}
+        "unresolved": [{k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items() if k not in ("bracket", "converged")}
                        for r in unresolved[:20]],
         "n_unresolved": len(unresolved),
     }
