@@ -48,7 +48,7 @@ def test_damped_oscillator_peak_height_within_1_percent(wn, zeta):
     ds = resolve_peaks(solve, COARSE)
     exact = 1.0 / (2 * zeta * np.sqrt(1 - zeta**2))  # max |RAO|, at r = sqrt(1 - 2 zeta^2)
     coarse = np.abs(oscillator(COARSE, wn, zeta)).max()
-    assert coarse < 0.6 * exact  # the start misses the peak by > 40 % (measured 58-97 %): the test is not trivial
+    assert coarse < 0.6 * exact  # the start misses the peak by > 40 % (measured 45-96 %): the test is not trivial
     height = float(abs(ds.rao).max())
     assert abs(height / exact - 1) < 0.01  # the 1 % of issue 12 (measured 0.00-0.58 %)
     r = record(ds)
@@ -61,14 +61,15 @@ def test_damped_oscillator_peak_height_within_1_percent(wn, zeta):
 
 def test_two_close_peaks_both_resolved():
     def y(w):
-        return lorentzian(w, 1.0, 0.01) + 0.8 * lorentzian(w, 1.06, 0.01)  # 6 half-widths apart
+        return lorentzian(w, 1.0123, 0.01) + 0.8 * lorentzian(w, 1.0723, 0.01)  # 6 half-widths apart, off the grid
 
+    assert y(COARSE).max() < 0.5  # the 10-point start sees neither peak (both ~1)
     ds = resolve_peaks(lambda w: xr.Dataset({"y": ("omega", y(w))}, coords={"omega": w}), COARSE)
     dense = np.linspace(0.9, 1.2, 600_001)  # the analytic function itself, 5e-7 rad/s spacing
     true = y(dense)[interior_maxima(y(dense))]
     found = ds.y.values[interior_maxima(ds.y.values)]
     assert len(true) == len(found) == 2
-    np.testing.assert_allclose(found, true, rtol=0.01)  # issue 12's 1 % (measured 0.0 % and 0.3 %)
+    np.testing.assert_allclose(found, true, rtol=0.01)  # issue 12's 1 % (measured -0.03 % and -0.13 %, 32 points)
     assert record(ds)["converged"]
 
 
@@ -264,3 +265,20 @@ def test_curves_of_the_same_variable_are_told_apart():
     assert r["converged"] and r["n_peaks"] == 2
     labels = [p["curve"] for p in peak_resolution(ds, curves=lambda ds: [ds.b.sel(removal=m) for m in ("ordinary", "removed")])]
     assert labels == ["b[removal=ordinary]", "b[removal=removed]"]
+
+
+def test_min_peak_leaves_small_humps_alone():
+    def y(w):  # a resonance and a 3 % hump far from it
+        return lorentzian(w, 0.7, 0.01) + 0.03 * lorentzian(w, 1.6543, 0.005)
+
+    def solve(w):
+        return xr.Dataset({"y": ("omega", y(w))}, coords={"omega": w})
+
+    grid = np.linspace(0.2, 2.0, 19)  # the hump is on the grid's 1.6 and 1.7 flanks: an interior maximum
+    full = resolve_peaks(solve, grid)
+    cheap = resolve_peaks(solve, grid, min_peak=0.05)
+    assert record(full)["n_peaks"] == 2 and record(cheap)["n_peaks"] == 1
+    assert cheap.sizes["omega"] < full.sizes["omega"]
+    assert abs(float(cheap.y.max()) / y(0.7) - 1) < 0.01  # the resonance itself is still resolved
+    hump = [p for p in peak_resolution(cheap) if p["n_peaks"] == 2]
+    assert hump and hump[0]["worst_ratio"] < 0.75  # and the check still sees the unresolved hump

@@ -263,12 +263,12 @@ def _peak_table(curve_set):
     return {label: [(x[i], y[i]) for i in interior_maxima(y, floor)] for label, x, y, floor in curve_set}
 
 
-def _assess(curve_set, previous, rtol, neighbour_ratio):
+def _assess(curve_set, previous, rtol, neighbour_ratio, min_peak=0.0):
     """Every peak of the current grid with its ratio, height change and bracket (the abscissae either side)."""
     rows = []
     for label, x, y, floor in curve_set:
         before = previous.get(label) if previous is not None else None
-        for i in interior_maxima(y, floor):
+        for i in interior_maxima(y, max(floor, min_peak * np.max(y))):
             ratio = float(min(y[i - 1], y[i + 1]) / y[i])
             if before is None:
                 measured = 0.0  # first round: nothing to compare with; the parabola decides
@@ -336,7 +336,7 @@ def _merge(ds, new, dim):
 
 
 def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75, max_rounds=12, max_points=None,
-                  extra=None, min_spacing=None, zero_tol=1e-6, dim="omega"):
+                  extra=None, min_spacing=None, zero_tol=1e-6, min_peak=0.0, dim="omega"):
     """Solve on ``omega``, then refine the grid around every peak until each is resolved to ``rtol``.
 
     Parameters
@@ -381,6 +381,10 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
     zero_tol : float, default 1e-6
         Curves and maxima below ``zero_tol`` x their variable's maximum are zero
         by symmetry or round-off and ignored.
+    min_peak : float, default 0
+        Maxima below ``min_peak`` x their own curve's largest value are not
+        refined (cost control for expensive solves: the small humps of a decaying
+        short-wave tail); :func:`peak_resolution` still counts them.
     dim : str, default "omega"
         The abscissa dimension of ``solve``'s datasets.
 
@@ -427,6 +431,8 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         max_points = 4 * grid.size
     if int(max_points) != max_points or max_points < grid.size:
         raise ValueError(f"max_points must be an integer >= the initial grid size {grid.size}, got {max_points!r}")
+    if not (0 <= min_peak < 1):
+        raise ValueError(f"min_peak must be in [0, 1), got {min_peak!r}")
     if min_spacing is None:
         min_spacing = 1e-6 * (grid[-1] - grid[0])
     if not min_spacing > 0:
@@ -439,7 +445,7 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
     for round_ in range(max_rounds + 1):
         x = ds[dim].values
         curve_set = _curve_set(ds, curves, dim, zero_tol, x)
-        rows = _assess(curve_set, previous, rtol, neighbour_ratio)
+        rows = _assess(curve_set, previous, rtol, neighbour_ratio, min_peak)
         if all(r["converged"] for r in rows):
             break
         if round_ == max_rounds:
