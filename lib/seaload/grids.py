@@ -22,18 +22,21 @@ is below ``zero_tol`` (1e-6) times the largest value of their variable are zero 
 symmetry (e.g. |f6| of a square barge at 45 degrees) or round-off and are ignored, and so
 are maxima below that floor.
 
-Peaks on a discontinuity
-------------------------
-A jump in a curve (a step between two branches) cannot be resolved by refinement: the neighbour on the low side stays low at any
-spacing.  Non-finite samples are dropped from a curve, so the neighbours of a sample
-are the nearest finite ones (datasets stacked from cases on different grids are NaN
-between each case's samples); a spike the caller removed by setting it to NaN is
-therefore not a maximum, and its finite neighbours are checked across the gap like
-any other samples.  A finite jump at a maximum makes :func:`resolve_peaks`
-bisect towards it until ``min_spacing``, ``max_points`` or ``max_rounds`` stops it and
-then warn with :class:`PeakResolutionWarning` naming the curve and the frequency;
-:func:`peak_resolution` reports its ratio (< ``neighbour_ratio``) like any other.  A
-continuous cusp (a kink at the maximum) converges, linearly in the spacing.
+Peaks on a discontinuity or a kink
+----------------------------------
+A jump in a curve (a step between two branches) cannot be resolved by refinement: the
+neighbour on the low side stays low at any spacing.  A finite jump at a maximum makes
+:func:`resolve_peaks` bisect towards it until ``min_spacing``, ``max_points`` or
+``max_rounds`` stops it and then warn with :class:`PeakResolutionWarning` naming the
+curve and the frequency; :func:`peak_resolution` reports its ratio (< 0.75) like any
+other.  Non-finite samples are dropped from a curve, so the neighbours of a sample are
+the nearest finite ones (datasets stacked from cases on different grids are NaN between
+each case's samples); a spike the caller removed by setting it to NaN is therefore not
+a maximum, and its finite neighbours are checked across the gap like any other samples.
+A kink at the maximum (a cusp, not a parabola) converges linearly in the spacing, but the
+parabola test does not see its error: the accepted height is bounded by the neighbour
+test only, (1 - neighbour ratio) / 2 below the tip for a symmetric kink on an even local
+grid (raise ``neighbour_ratio`` for such curves: 0.98 gives 1 %).
 """
 
 import json
@@ -44,7 +47,7 @@ import xarray as xr
 
 __all__ = ["resolve_peaks", "peak_resolution", "refinement_summary", "PeakResolutionWarning", "interior_maxima"]
 
-#: A peak that was never refined is accepted on the parabola estimate only if that estimate is below
+#: A peak is accepted only if the parabola through it and its neighbours raises it by less than
 #: ``ESTIMATE_FRACTION * rtol``: for a Lorentzian sampled with both neighbours >= 0.75 of the peak, the
 #: true error of the sampled height is up to 1.4 times the parabola's correction (worst case: the true
 #: peak midway between two samples, sample 0.958, parabola 0.988, truth 1); 0.5 leaves a margin over 1/1.4.
