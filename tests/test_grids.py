@@ -282,3 +282,15 @@ def test_min_peak_leaves_small_humps_alone():
     assert abs(float(cheap.y.max()) / y(0.7) - 1) < 0.01  # the resonance itself is still resolved
     hump = [p for p in peak_resolution(cheap) if p["n_peaks"] == 2]
     assert hump and hump[0]["worst_ratio"] < 0.75  # and the check still sees the unresolved hump
+
+
+def test_any_abscissa_dimension():
+    """Paper B's studies are on lambda / L, paper D's on ka: the same refinement on another dimension name."""
+    def solve(ratio):
+        return xr.Dataset({"rao": ("lambda_over_L", oscillator(ratio, 1.2345, 0.01))}, coords={"lambda_over_L": ratio})
+
+    ds = resolve_peaks(solve, COARSE, dim="lambda_over_L")
+    assert record(ds)["converged"] and record(ds)["dim"] == "lambda_over_L"
+    assert abs(float(abs(ds.rao).max()) * 2 * 0.01 * np.sqrt(1 - 0.01**2) - 1) < 0.01
+    with pytest.raises(ValueError, match="no dimension 'omega'"):
+        peak_resolution(ds)
