@@ -29,6 +29,7 @@ import capytaine as cpt
 from scipy.spatial import cKDTree
 
 from ..constants import DEFAULTS
+from ..resolution import ResolutionWarning  # shared with the 2D panel method
 from ..waves import wavenumber, check_omega, check_water_depth
 from ._mesh import MeshBuilder, cosine_nodes, grid_faces, n_panels, open_box_mesh, ring_nodes, max_edge_length
 
@@ -52,9 +53,6 @@ __all__ = [
 MAX_LID_PANEL_OVER_DRAFT = 2.0
 
 
-class ResolutionWarning(UserWarning):
-    """A mesh that does not resolve the problem: frequencies beyond it (wavelength < 5 panel edges), or an
-    irregular-frequency lid closer to the hull bottom than its panels are wide."""
 
 
 #: Tolerance (m) used to decide that a panel lies on the free surface or below the sea bed.

@@ -18,9 +18,10 @@ from .geometry import (
     submerged_rectangle,
     triangle,
     auto_panel_size,
+    check_panelling,
 )
 from .irregular import equivalent_rectangle_estimate, interior_eigenfrequencies, irregular_frequencies as _irregular_frequencies
-from .solve import BEAM_SEAS, DOFS_2D, IrregularFrequencyWarning, rectangle_dimensions, solve_section
+from .solve import BEAM_SEAS, DOFS_2D, IrregularFrequencyWarning, ResolutionWarning, rectangle_dimensions, solve_section
 from .split import SPLITS, diffraction_split
 
 

@@ -45,6 +45,7 @@ from scipy.linalg import lu_factor, lu_solve
 from ..constants import DEFAULTS
 from ..waves import airy_waves_potential, airy_waves_velocity, group_velocity, wavenumber
 from . import green
+from .geometry import check_panelling
 
 LOG = logging.getLogger(__name__)
 
@@ -392,9 +393,22 @@ def solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     Returns
     -------
     SourceSolution
+
+    Warns
+    -----
+    seaload.resolution.ResolutionWarning
+        Panels too coarse for the section or for ``omega``
+        (:func:`seaload.sections.geometry.check_panelling`).
     """
     if not isinstance(section, PanelSection):
         section = PanelSection(section)
+    check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
+                    g=_check_positive(g, "g (m/s^2)"))
+    return _solve(section, omega, normal_velocity, g=g)
+
+
+def _solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
+    """:func:`solve` of a PanelSection without the panelling check (callers that checked it once)."""
     V = np.asarray(normal_velocity)
     V = V.reshape(V.shape[0], -1) if V.ndim else V
     if V.ndim != 2 or V.shape[0] != section.n_body:
@@ -496,8 +510,21 @@ def radiation_and_diffraction(
         incident amplitude; ``radiation_potential`` (n_body, 3) per unit velocity;
         ``diffraction_potential`` (n_body,); ``panel_midpoints``, ``panel_normals``,
         ``panel_lengths``, ``panel_hull``; ``omega``, ``wavenumber``, ``nu``.
+
+    Warns
+    -----
+    seaload.resolution.ResolutionWarning
+        Panels too coarse for the section or for ``omega``
+        (:func:`seaload.sections.geometry.check_panelling`).
     """
     section = _cached_section(hulls, water_depth, irregular_frequency_removal, lid_panels)
+    check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
+                    g=_check_positive(g, "g (m/s^2)"))
+    return _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+
+
+def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0)):
+    """:func:`radiation_and_diffraction` of a PanelSection without the panelling check (callers that checked it)."""
     rho = _check_positive(rho, "rho (kg/m^3)")
     g = _check_positive(g, "g (m/s^2)")
     omega = _check_positive(omega, "omega (rad/s)")
@@ -590,9 +617,12 @@ def infinite_frequency_added_mass(hulls, *, rho=DEFAULTS["rho"], reference_point
 
     Same panel method with the Green function ``(1/2pi)(ln r - ln r1)``, the
     ``nu -> inf`` limit of the free-surface Green function (source and
-    negative image).  kg/m, kg, kg m per unit length.
+    negative image).  kg/m, kg, kg m per unit length.  Panels too coarse for
+    the section's geometry raise a :class:`seaload.resolution.ResolutionWarning`
+    (:func:`seaload.sections.geometry.check_panelling`, without its wavelength criterion).
     """
     section = _cached_section(hulls, np.inf, False)
+    check_panelling(section.hulls)
     rho = _check_positive(rho, "rho (kg/m^3)")
     R = section.rankine
     inv2pi = 0.5 / np.pi

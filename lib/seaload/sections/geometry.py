@@ -31,6 +31,9 @@ import numpy as np
 __all__ = [
     "DEFAULT_TOLERANCE",
     "auto_panel_size",
+    "panelling_criteria",
+    "check_panelling",
+    "PanellingCriterion",
     "Hull",
     "Section",
     "rectangle",
@@ -522,22 +525,193 @@ def auto_panel_size(section, omega_max=None, water_depth=np.inf, *, tolerance=DE
     if not (np.isfinite(tolerance) and 0 < tolerance < 1):
         raise ValueError(f"tolerance must be in (0, 1), got {tolerance!r}")
     scale = 1e-2 / tolerance
-    sizes = [max(_wetted_lengths(section)) / (AUTO_PANELS_PER_HULL * scale)]
-    polys = [h.wetted_polygon for h in section.hulls]
-    for p in polys:
+    criteria = panelling_criteria([h.corners() for h in section.hulls], omega_max, water_depth, g=g)
+    return float(min(c.length / (c.panels * scale) for c in criteria))
+
+
+#: Explicit panellings coarser than these many panels per length raise a ResolutionWarning
+#: (:func:`check_panelling`).  Hull, feature and gap: the automatic criteria at a tolerance of 5e-2 (one fifth of
+#: ``AUTO_PANELS_PER_*``); wavelength: 2.5 panels, because that criterion converges faster than first order and its
+#: 1/5 (2 panels per wavelength) is measured 12.6 % off.  The errors measured at these thresholds
+#: (:data:`PANELLING_ERRORS`) are 2.5-5.9 % of a coefficient curve's peak.
+WARN_PANELS_PER_HULL = AUTO_PANELS_PER_HULL / 5
+WARN_PANELS_PER_FEATURE = AUTO_PANELS_PER_FEATURE / 5
+WARN_PANELS_PER_GAP = AUTO_PANELS_PER_GAP / 5
+WARN_PANELS_PER_WAVELENGTH = 2.5
+
+#: Error measured at and around each warning threshold: the largest difference over added mass, damping (Sway,
+#: Heave, Roll, Sway-Roll) and exciting forces, relative to each curve's peak, lid on, ``panel_size`` fixed
+#: (rectangles against matched eigenfunctions with 300 modes, 12 frequencies, omega^2 B / g = 0.05-4, or 30 up
+#: to 40 for the wavelength; the semicircle against Ursell's multipoles at 12 frequencies, nu R = 0.05-2.5).
+PANELLING_ERRORS = {
+    "hull": "semicircle vs Ursell (1949): sway damping 3.2 % of its peak off at 26 panels, 4.2 % at 20, "
+            "0.8 % at 128",
+    "feature": "20 x 1 m rectangle at d/h = 2 vs eigenfunctions: 3.2 % of the peak at 1.2 panels per draft, "
+               "4.9 % at 0.8, 0.6 % at 5.8",
+    "gap": "8 x 1 m rectangle at d/h = 1.1 vs eigenfunctions: 2.5 % of the peak at 0.4 panels per clearance, "
+           "4.4 % at 0.3, 9.5 % at 0.2, 0.4 % at 1.3",
+    "wavelength": "2 x 1 m rectangle at d/h = 6 up to omega^2 B / g = 40 vs eigenfunctions: 5.9 % of the peak "
+                  "at 2.5 panels per wavelength, 12.6 % at 2, 0.5 % at 5",
+}
+
+
+@dataclass(frozen=True)
+class PanellingCriterion:
+    """One length the panels must resolve (see :func:`auto_panel_size`).
+
+    Attributes
+    ----------
+    name : {"hull", "feature", "gap", "wavelength"}
+    what : str
+        The length in words (``"the keel clearance"``, ...).
+    length : float
+        m.
+    panels : float
+        Panels per ``length`` of the automatic panelling at tolerance 1e-2 (``AUTO_PANELS_PER_*``).
+    warn_panels : float
+        Fewest panels per ``length`` accepted without a warning (``WARN_PANELS_PER_*``).
+    """
+
+    name: str
+    what: str
+    length: float
+    panels: float
+    warn_panels: float
+
+
+def _is_closed(contour, scale):
+    return bool(np.linalg.norm(contour[0] - contour[-1]) <= _TOL * scale)
+
+
+def panelling_criteria(contours, omega_max=None, water_depth=np.inf, *, g=9.81):
+    """The lengths a 2D panelling must resolve, the criteria of :func:`auto_panel_size`.
+
+    Parameters
+    ----------
+    contours : sequence of (N_i + 1, 2) arrays
+        Wetted contour (y, z), m, of each hull: from waterline to waterline
+        (surface piercing) or closed (submerged), as :meth:`Section.contours`
+        or :meth:`Hull.corners` give them.
+    omega_max : float, optional
+        Highest angular frequency, rad/s (the wavelength criterion; left out without it).
+    water_depth : float, default ``np.inf``
+        m (the keel-clearance criterion in finite depth).
+    g : float, default 9.81
+        m/s^2.
+
+    Returns
+    -------
+    list of PanellingCriterion
+        The largest wetted contour (``"hull"``), each hull's smaller wetted
+        dimension (``"feature"``), each gap between hulls, each submerged
+        hull's top depth and the keel clearance (``"gap"``, those > 0), the
+        shortest wavelength (``"wavelength"``).
+
+    Raises
+    ------
+    ValueError
+        Two hulls touch (no gap to panel between them).
+    """
+    contours = [np.asarray(c, float) for c in contours]
+    scale = max(float(np.ptp(c, axis=0).max()) for c in contours)
+    closed = [_is_closed(c, scale) for c in contours]
+    polys = [c if cl else np.vstack([c, c[:1]]) for c, cl in zip(contours, closed)]
+    lengths = [float(np.sum(np.linalg.norm(np.diff(c, axis=0), axis=1))) for c in contours]
+    i_max = int(np.argmax(lengths))
+    out = [PanellingCriterion("hull", f"the largest wetted contour (hull {i_max})", lengths[i_max],
+                              AUTO_PANELS_PER_HULL, WARN_PANELS_PER_HULL)]
+    for i, p in enumerate(polys):
         width, height = np.ptp(p, axis=0)
-        sizes.append(min(width, height) / (AUTO_PANELS_PER_FEATURE * scale))
-    gaps = [_polygon_distance(polys[i], polys[j]) for i in range(len(polys)) for j in range(i + 1, len(polys))]
-    gaps += [-p[:, 1].max() for p, sp in zip(polys, section.surface_piercing) if not sp]
+        out.append(PanellingCriterion("feature", f"the smaller wetted dimension of hull {i}", float(min(width, height)),
+                                      AUTO_PANELS_PER_FEATURE, WARN_PANELS_PER_FEATURE))
+    gaps = []
+    for i in range(len(polys)):
+        for j in range(i + 1, len(polys)):
+            gap = float(_polygon_distance(polys[i], polys[j]))
+            if gap <= _TOL * scale:
+                raise ValueError(f"hulls {i} and {j} touch (gap {gap:.3g} m): the flow between them cannot be "
+                                 "panelled; move them apart or join them into one hull")
+            gaps.append((f"the gap between hulls {i} and {j}", gap))
+    gaps += [(f"the top depth of submerged hull {i}", float(-p[:, 1].max())) for i, (p, cl) in enumerate(zip(polys, closed))
+             if cl]
     if np.isfinite(water_depth):
-        gaps.append(float(water_depth) - section.draft)
-    sizes += [gap / (AUTO_PANELS_PER_GAP * scale) for gap in gaps if gap > 0]
+        draft = float(-min(c[:, 1].min() for c in contours))
+        gaps.append(("the keel clearance (water_depth - draft)", float(water_depth) - draft))
+    out += [PanellingCriterion("gap", what, gap, AUTO_PANELS_PER_GAP, WARN_PANELS_PER_GAP) for what, gap in gaps
+            if gap > 0]  # a keel at or below the sea bed is refused by the solvers' own checks
     if omega_max is not None:
         from ..waves import wavenumber
 
         k = float(wavenumber(float(omega_max), water_depth, g))
-        sizes.append(2 * np.pi / k / (AUTO_PANELS_PER_WAVELENGTH * scale))
-    return float(min(sizes))
+        out.append(PanellingCriterion("wavelength", f"the shortest wavelength (omega = {float(omega_max):.4g} rad/s)",
+                                      2 * np.pi / k, AUTO_PANELS_PER_WAVELENGTH, WARN_PANELS_PER_WAVELENGTH))
+    return out
+
+
+def check_panelling(contours, omega_max=None, water_depth=np.inf, *, g=9.81, name="section", stacklevel=2):
+    """Warn when an explicit 2D panelling is coarser than the automatic panelling's criteria allow at ~5 %.
+
+    The one check of every public 2D solve entry point (:func:`seaload.sections.solve_section` with an
+    explicit ``n_panels`` or ``panel_size``, :func:`seaload.sections.bem.radiation_and_diffraction`,
+    :func:`~seaload.sections.bem.solve`, :func:`~seaload.sections.bem.infinite_frequency_added_mass`,
+    :func:`seaload.sections.diffraction_split`, :func:`seaload.strip.sectional.sectional_coefficients`).
+    The panel size of the panelling is the mean panel length of its coarsest hull (wetted contour length
+    over its panel count: the nominal size of :meth:`Section.contours`; corner clustering makes mid-edge
+    panels up to 1.3 times longer), compared with each :func:`panelling_criteria` length divided by its
+    ``WARN_PANELS_PER_*`` count: panels longer than the keel clearance, a gap or a submerged hull's depth
+    allow (``"gap"``), too few panels for the hull (``"hull"``) or its smaller dimension (``"feature"``),
+    panels too long for the shortest wavelength (``"wavelength"``).  Each violated criterion gives one
+    :class:`seaload.resolution.ResolutionWarning` naming it, the error measured at its threshold
+    (:data:`PANELLING_ERRORS`), the panel size found and the automatic one.  The automatic panelling
+    (tolerance 1e-2) is five times finer than every threshold and never warns.
+
+    Parameters
+    ----------
+    contours : sequence of (N_i + 1, 2) arrays
+        Panelled wetted contours, m (vertices = panel ends).
+    omega_max : float, optional
+        Highest angular frequency of the solve, rad/s.
+    water_depth : float, default ``np.inf``
+        m.
+    g : float, default 9.81
+        m/s^2.
+    name : str
+        Section name used in the messages.
+    stacklevel : int
+        Of :func:`warnings.warn`, counted from the caller of this function (2: its caller's caller).
+
+    Returns
+    -------
+    list of PanellingCriterion
+        The violated criteria (empty if none).
+
+    Raises
+    ------
+    ValueError
+        Two hulls touch (from :func:`panelling_criteria`).
+    """
+    import warnings
+
+    from ..resolution import ResolutionWarning
+
+    contours = [np.asarray(c, float) for c in contours]
+    mean = [float(np.sum(np.linalg.norm(np.diff(c, axis=0), axis=1))) / (len(c) - 1) for c in contours]
+    i = int(np.argmax(mean))
+    h = mean[i]
+    criteria = panelling_criteria(contours, omega_max, water_depth, g=g)
+    auto = min(c.length / c.panels for c in criteria)
+    violated = []
+    for c in criteria:
+        limit = c.length / c.warn_panels
+        if h > limit * (1 + 1e-9):  # round-off of a panelling built at exactly the threshold
+            violated.append(c)
+            warnings.warn(
+                f"{name}: {c.name} criterion: {c.what}, {c.length:.4g} m, gets {c.length / h:.3g} panels of "
+                f"{h:.4g} m (mean length on hull {i}), fewer than {c.warn_panels:g} (panels <= {limit:.4g} m); "
+                f"expected error above ~3-6 % of the curves' peaks (measured: {PANELLING_ERRORS[c.name]}); the "
+                f"automatic panelling (no n_panels or panel_size) uses {c.length / c.panels:.4g} m for this "
+                f"criterion ({auto:.4g} m overall)", ResolutionWarning, stacklevel=stacklevel + 1)
+    return violated
 
 
 def _point_in_polygon(pt, poly):

@@ -22,7 +22,9 @@ import xarray as xr
 
 from ..constants import DEFAULTS
 from ..io import finalize_dataset
+from ..resolution import ResolutionWarning
 from ..waves import check_omega, check_water_depth, wavenumber
+from .geometry import check_panelling
 
 LOG = logging.getLogger(__name__)
 
@@ -30,7 +32,7 @@ DOFS_2D = ("Sway", "Heave", "Roll")
 BEAM_SEAS = np.pi / 2
 
 __all__ = ["solve_section", "DOFS_2D", "BEAM_SEAS", "rectangle_dimensions", "IrregularFrequencyWarning",
-           "IRREGULAR_WARNING_RATIO"]
+           "IRREGULAR_WARNING_RATIO", "ResolutionWarning"]
 
 #: Without irregular-frequency removal, frequencies at or above this fraction of the first predicted
 #: irregular frequency raise :class:`IrregularFrequencyWarning` (the ordinary method's error grows like
@@ -91,10 +93,8 @@ def _warn_irregular(contours, surface_piercing, omega, g):
 def _solve_one_bem(contours, omega, water_depth, rho, g, reference_point, removal):
     from . import bem
 
-    r = bem.radiation_and_diffraction(
-        contours, omega, water_depth=water_depth, rho=rho, g=g,
-        reference_point=reference_point, irregular_frequency_removal=removal,
-    )
+    section = bem._cached_section(contours, water_depth, removal)  # checked once by solve_section
+    r = bem._radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
     return {
         "added_mass": r["added_mass"],
         "radiation_damping": r["radiation_damping"],
@@ -198,7 +198,12 @@ def solve_section(section, omega, *, water_depth=np.inf, method="bem", irregular
     the depth of this call and the section's ``tolerance``
     (:func:`seaload.sections.geometry.auto_panel_size`); the panel size used
     is recorded in ``attrs["panel_size"]`` (m; corner clustering makes
-    the panels mid-edge up to 1.3 times longer).
+    the panels mid-edge up to 1.3 times longer).  An explicit ``n_panels`` or
+    ``panel_size`` coarser than the automatic criteria allow at about 5 % of
+    a curve's peak raises a :class:`seaload.resolution.ResolutionWarning`
+    naming the criterion (keel clearance or gap, panels per hull or per
+    feature, panels per wavelength at the highest omega;
+    :func:`seaload.sections.geometry.check_panelling`).
     """
     if method not in ("bem", "eigenfunction"):
         raise ValueError(f"method must be 'bem' or 'eigenfunction', got {method!r}")
@@ -209,6 +214,8 @@ def solve_section(section, omega, *, water_depth=np.inf, method="bem", irregular
     records = []
     if method == "bem":
         contours = section.contours(omega.max(), water_depth)
+        if not section.automatic:  # the automatic panelling meets the criteria by construction
+            check_panelling(contours, omega.max(), water_depth, g=g, name=section.name or "section")
         if not removal:
             _warn_irregular(contours, section.surface_piercing, omega, g)
         panel_size = section.nominal_panel_size(omega.max(), water_depth)

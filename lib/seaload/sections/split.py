@@ -37,7 +37,8 @@ import numpy as np
 
 from ..constants import DEFAULTS
 from ..waves import airy_waves_potential, airy_waves_velocity
-from .bem import _cached_section, _panel_gauss, radiation_and_diffraction, rigid_body_normals, solve
+from .bem import _cached_section, _check_positive, _panel_gauss, _radiation_and_diffraction, _solve, rigid_body_normals
+from .geometry import check_panelling
 
 SPLITS = ("even", "integrand", "opposed", "one_pontoon")
 HULLS = ("port", "starboard")
@@ -169,15 +170,20 @@ def diffraction_split(section, omega, wave_direction=np.pi / 2, *, water_depth=n
     (``d sigma_i/dn = +n_i`` on port, ``-n_i`` on starboard) this is
     ``F_port - F_starboard``, i.e. ``2 D_i``.
     """
+    name, explicit = "section", True
     if not hasattr(section, "hulls") or not hasattr(section, "body"):
+        name, explicit = section.name or name, not section.automatic
         section = _cached_section(section.contours(), water_depth, irregular_frequency_removal, lid_panels)
+    if explicit:  # a PanelSection, or a Section with n_panels or panel_size
+        check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
+                        g=_check_positive(g, "g (m/s^2)"), name=name)
     beta = _check_heading(wave_direction)
     sign, port = hull_sides(section)
     order = [port, 1 - port]  # rows: port, starboard
     nmodes = rigid_body_normals(section, reference_point)
     # rigid modes, opposed modes, port hull alone (paper B eq. A29)
     velocities = np.concatenate([nmodes, nmodes * sign[:, None], nmodes * (sign[:, None] > 0)], axis=1)
-    sol = solve(section, omega, velocities, g=g)
+    sol = _solve(section, omega, velocities, g=g)
     psi, sigma, alone = sol.potential[:, :3], sol.potential[:, 3:6], sol.potential[:, 6:]
     phi0_n, dphi0_dn = incident_on_contour(section, omega, beta, g=g, reference_point=reference_point)
     hid = section.hull_index[section.body]
@@ -195,7 +201,7 @@ def diffraction_split(section, omega, wave_direction=np.pi / 2, *, water_depth=n
     ])
     direct = None
     if np.isclose(np.sin(beta), 1.0, rtol=0.0, atol=1e-12):
-        r = radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+        r = _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
         direct = r["diffraction_force_per_hull"][order]
     return {
         "splits": SPLITS,

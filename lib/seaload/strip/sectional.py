@@ -39,6 +39,7 @@ from ..constants import DEFAULTS
 from ..io import finalize_dataset
 from ..sections import bem
 from ..sections.bem import _panel_gauss
+from ..sections.geometry import check_panelling
 from ..waves import airy_waves_potential, airy_waves_velocity, check_omega, check_water_depth, wavenumber
 from .hull import StripHull
 from .quadrature import gauss_order_for, section_area_points
@@ -128,6 +129,8 @@ def _section_loads(phi0, vel0, nq, wl, nrm, phi_r, onehot, omega, rho):
 def _one_section(section, omega, beta, depth, rho, g, yr, zr, removal, k_max):
     """All sectional quantities of one section over (omega, beta)."""
     ps = bem.PanelSection(section.contours(np.max(omega), depth), depth, irregular_frequency_removal=removal)
+    if not section.automatic:  # warn once per section here; the per-frequency solves below skip the check
+        check_panelling(ps.hulls, float(np.max(omega)), depth, g=g, name=section.name or "section", stacklevel=3)
     q, wl = _panel_gauss(ps)
     body = ps.body
     nrm = ps.normals[body]
@@ -154,14 +157,14 @@ def _one_section(section, omega, beta, depth, rho, g, yr, zr, removal, k_max):
     # per-hull radiation: the rigid-body normal velocity on hull h only (Ogilvie; paper B eqs. A29-A34)
     per_hull_velocity = (bem.rigid_body_normals(ps, (yr, zr))[:, None, :] * onehot.T[:, :, None]).reshape(len(hid), -1)
     for i, w in enumerate(omega):
-        r = bem.radiation_and_diffraction(ps, w, rho=rho, g=g, reference_point=(yr, zr))
+        r = bem._radiation_and_diffraction(ps, w, rho=rho, g=g, reference_point=(yr, zr))
         out["added_mass"][i] = r["added_mass"]
         out["radiation_damping"][i] = r["radiation_damping"]
         out["beam_sea_diffraction_force"][i] = r["diffraction_force"]
         out["hull_added_mass"][i] = r["added_mass_per_hull"]
         out["hull_radiation_damping"][i] = r["radiation_damping_per_hull"]
         phi_r = r["radiation_potential"]
-        phi_h = phi_r[:, None, :] if nh == 1 else bem.solve(ps, w, per_hull_velocity, g=g).potential.reshape(-1, nh, 3)
+        phi_h = phi_r[:, None, :] if nh == 1 else bem._solve(ps, w, per_hull_velocity, g=g).potential.reshape(-1, nh, 3)
         for j, b in enumerate(beta):
             p, v = _incident(q, w, b, depth, g)
             pm, vm = _incident(q, w, b, depth, g, mirror=True)
@@ -253,6 +256,13 @@ def sectional_coefficients(hull, omega, wave_direction, *, water_depth=np.inf, r
 
         Coordinates ``rho``, ``g``, ``water_depth``, ``wavenumber``;
         ``attrs["rotation_center"]``.
+
+    Warns
+    -----
+    seaload.resolution.ResolutionWarning
+        A section with an explicit ``n_panels`` or ``panel_size`` panelled too
+        coarsely for its geometry, the depth or the highest omega
+        (:func:`seaload.sections.geometry.check_panelling`).
     """
     if not isinstance(hull, StripHull):
         raise ValueError(f"hull must be a StripHull (see seaload.strip.prismatic), got {type(hull).__name__}")
