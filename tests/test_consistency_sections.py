@@ -10,6 +10,7 @@ import pytest
 
 import seaload
 from seaload import sections
+from seaload.resolution import ResolutionWarning
 from tests.oracles import ursell
 
 RHO, G = 1000.0, 9.81
@@ -45,7 +46,10 @@ def test_semicircle_infinite_frequency_limits():
     # Fourier-series result), both approached like 1/nu; at nu R = 200 the O(1/nu) terms are < 0.5 %
     R = 1.0
     omega = np.sqrt(200.0 * G / R)
-    ds = sections.solve_section(sections.semicircle(R, n_panels=128), omega, irregular_frequency_removal=True)
+    # 1.3 panels per wavelength at nu R = 200, on purpose: the phi = 0 limit approached here does not resolve the
+    # wave, and the added masses reach it within 1 % anyway; the check still says the wave is not resolved
+    with pytest.warns(ResolutionWarning, match="wavelength criterion"):
+        ds = sections.solve_section(sections.semicircle(R, n_panels=128), omega, irregular_frequency_removal=True)
     scale_a = RHO * np.pi / 2
     assert ds.added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").item() / scale_a == pytest.approx(1.0, abs=0.01)
     assert ds.added_mass.sel(influenced_dof="Sway", radiating_dof="Sway").item() / scale_a == pytest.approx(4 / np.pi**2, abs=0.01)

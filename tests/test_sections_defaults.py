@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from seaload import sections
+from seaload.resolution import ResolutionWarning
 from seaload.sections import geometry
 from seaload.waves import group_velocity
 from tests.oracles import ursell
@@ -173,7 +174,9 @@ def test_explicit_panelling_wins():
     assert len(auto) - 1 == geometry.AUTO_PANELS_PER_HULL and np.allclose(np.hypot(*auto.T), 1.0, atol=5e-6)
     assert len(sections.semicircle(1.0).with_resolution(n_panels=64).contours()[0]) - 1 == 64
     assert sections.rectangle(2.0, 1.0, n_panels=64).with_resolution().automatic
-    ds = sections.solve_section(sections.rectangle(2.0, 1.0, n_panels=16), [1.0])
+    # 16 panels on purpose (a panel size that is easy to check), below the 25.6 panels per hull of the warning
+    with pytest.warns(ResolutionWarning, match="hull criterion"):
+        ds = sections.solve_section(sections.rectangle(2.0, 1.0, n_panels=16), [1.0])
     assert ds.attrs["panel_size"] == pytest.approx(0.25, rel=0.01)
 
 
@@ -211,7 +214,9 @@ def test_automatic_panelling_refuses_a_section_that_would_need_too_many_panels()
 
     with pytest.raises(ValueError, match=f"more than {MAX_AUTO_PANELS}"):
         solve_section(sections.rectangle(60.0, 0.005), [1.0])
-    ds = solve_section(sections.rectangle(60.0, 0.005, n_panels=200), [1.0])  # explicit counts still win
+    # explicit counts still win, with a warning: 0.3 m panels on a 5 mm draft are far below the feature criterion
+    with pytest.warns(ResolutionWarning, match="feature criterion"):
+        ds = solve_section(sections.rectangle(60.0, 0.005, n_panels=200), [1.0])
     assert np.isfinite(ds.added_mass.values).all()
 
 

@@ -173,6 +173,9 @@ def test_haskind_beam_seas_matches_direct_diffraction(section):
     assert np.all(np.abs(hask - direct).max("influenced_dof") <= 0.03 * scale)
 
 
+# coarse 20-24 panel sections on purpose (fast): what this test checks (an identity, a count, an exact
+# quadrature) holds at any panelling, so the 2D check's hull-criterion warning is expected
+@pytest.mark.filterwarnings("ignore:.*hull criterion:seaload.resolution.ResolutionWarning")
 def test_twin_hull_even_odd_parts():
     """Paper B, App. A: on a symmetric twin hull the even parts of heave are equal, the odd parts opposite."""
     section = multi_hull(rectangle(6.0, 3.0, n_panels=24), [-8.0, 8.0])
@@ -210,17 +213,20 @@ def test_per_hull_diffraction_ogilvie_matches_direct_in_beam_seas():
         assert np.abs(ds[name].sum("hull") - total).max() <= 1e-10 * np.abs(total).max()
 
 
+# coarse 20-24 panel sections on purpose (fast): what this test checks (an identity, a count, an exact
+# quadrature) holds at any panelling, so the 2D check's hull-criterion warning is expected
+@pytest.mark.filterwarnings("ignore:.*hull criterion:seaload.resolution.ResolutionWarning")
 def test_sections_solved_once(monkeypatch):
     from seaload.sections import bem
 
     calls = []
-    original = bem.radiation_and_diffraction
+    original = bem._radiation_and_diffraction  # the per-frequency solve (checked once per section)
 
     def counting(*args, **kwargs):
         calls.append(1)
         return original(*args, **kwargs)
 
-    monkeypatch.setattr(bem, "radiation_and_diffraction", counting)
+    monkeypatch.setattr(bem, "_radiation_and_diffraction", counting)
     a, b = rectangle(10.0, 4.0, n_panels=20), rectangle(10.0, 4.0, n_panels=20)  # equal but distinct objects
     hull = StripHull([Strip(-20.0, 0.0, a), Strip(0.0, 20.0, b)])
     strip_theory(hull, [0.7, 0.9], [0.0])
@@ -251,6 +257,9 @@ def test_surge_froude_krylov_closed_form(beta):
     np.testing.assert_allclose(fk, ref, rtol=1e-8, atol=1e-8 * np.abs(ref).max())
 
 
+# coarse 20-24 panel sections on purpose (fast): what this test checks (an identity, a count, an exact
+# quadrature) holds at any panelling, so the 2D check's hull-criterion warning is expected
+@pytest.mark.filterwarnings("ignore:.*hull criterion:seaload.resolution.ResolutionWarning")
 def test_surge_froude_krylov_long_wave_limit():
     """kL -> 0: F_1 -> -i rho g k cos(beta) V, the pressure gradient times the volume (finite depth too)."""
     length, beam, draft, depth = 60.0, 20.0, 3.0, 30.0

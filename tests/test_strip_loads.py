@@ -18,6 +18,10 @@ from seaload.motions import rao
 from seaload.sections import multi_hull, rectangle
 from seaload.strip import Strip, StripHull, prismatic, strip_theory
 
+# The hulls below have coarse 20-24 panel sections on purpose (fast): every check is a balance or symmetry
+# identity that holds at any panelling, so the 2D check's hull-criterion warning is expected and ignored.
+pytestmark = pytest.mark.filterwarnings("ignore:.*hull criterion:seaload.resolution.ResolutionWarning")
+
 RHO, G = 1000.0, 9.81
 L, B, T = 80.0, 10.0, 4.0
 CENTRE = np.array([0.0, 0.0, -1.0])  # off the waterline origin, so the moment transfers are exercised

@@ -402,19 +402,25 @@ def solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     """
     if not isinstance(section, PanelSection):
         section = PanelSection(section)
+    _normal_velocity(section, normal_velocity)  # input errors before the resolution warning
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
     return _solve(section, omega, normal_velocity, g=g)
 
 
-def _solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
-    """:func:`solve` of a PanelSection without the panelling check (callers that checked it once)."""
+def _normal_velocity(section, normal_velocity):
     V = np.asarray(normal_velocity)
     V = V.reshape(V.shape[0], -1) if V.ndim else V
     if V.ndim != 2 or V.shape[0] != section.n_body:
         raise ValueError(f"normal_velocity must have {section.n_body} rows (one per body panel), got shape {np.shape(normal_velocity)}")
     if not np.all(np.isfinite(V)):
         raise ValueError("normal_velocity must be finite")
+    return V
+
+
+def _solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
+    """:func:`solve` of a PanelSection without the panelling check (callers that checked it once)."""
+    V = _normal_velocity(section, normal_velocity)
     S, lu = _factorize(section, omega, g)
     rhs = np.zeros((section.n_panels, V.shape[1]), complex)
     rhs[: section.n_body] = V
@@ -518,6 +524,8 @@ def radiation_and_diffraction(
         (:func:`seaload.sections.geometry.check_panelling`).
     """
     section = _cached_section(hulls, water_depth, irregular_frequency_removal, lid_panels)
+    _check_positive(rho, "rho (kg/m^3)")  # input errors before the resolution warning
+    _check_reference_point(reference_point)
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
     return _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)

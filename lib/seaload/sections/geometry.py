@@ -314,6 +314,13 @@ class Section:
         """True if the panel size comes from ``tolerance`` (neither ``n_panels`` nor ``panel_size`` given)."""
         return self.n_panels is None and self.panel_size is None
 
+    @property
+    def auto_panelled(self):
+        """True if :func:`auto_panel_size` alone sets the panels: :attr:`automatic`, and no curved hull keeps the
+        vertices of a polygon built with ``n_panels`` (one panel per edge, see :class:`Hull`).  The solvers check
+        every other panelling (:func:`check_panelling`)."""
+        return self.automatic and all(h.resample or not h.curved for h in self.hulls)
+
     def nominal_panel_size(self, omega_max=None, water_depth=np.inf):
         """Panel size (m) the section is panelled with: ``panel_size``, the largest contour / ``n_panels``, or automatic."""
         if self.panel_size is not None:

@@ -214,7 +214,7 @@ def solve_section(section, omega, *, water_depth=np.inf, method="bem", irregular
     records = []
     if method == "bem":
         contours = section.contours(omega.max(), water_depth)
-        if not section.automatic:  # the automatic panelling meets the criteria by construction
+        if not section.auto_panelled:  # the automatic panelling meets the criteria by construction
             check_panelling(contours, omega.max(), water_depth, g=g, name=section.name or "section")
         if not removal:
             _warn_irregular(contours, section.surface_piercing, omega, g)

@@ -172,15 +172,15 @@ def diffraction_split(section, omega, wave_direction=np.pi / 2, *, water_depth=n
     """
     name, explicit = "section", True
     if not hasattr(section, "hulls") or not hasattr(section, "body"):
-        name, explicit = section.name or name, not section.automatic
+        name, explicit = section.name or name, not section.auto_panelled
         section = _cached_section(section.contours(), water_depth, irregular_frequency_removal, lid_panels)
-    if explicit:  # a PanelSection, or a Section with n_panels or panel_size
-        check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
-                        g=_check_positive(g, "g (m/s^2)"), name=name)
     beta = _check_heading(wave_direction)
     sign, port = hull_sides(section)
     order = [port, 1 - port]  # rows: port, starboard
     nmodes = rigid_body_normals(section, reference_point)
+    if explicit:  # a PanelSection, or a Section with n_panels or panel_size; after the input errors above
+        check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
+                        g=_check_positive(g, "g (m/s^2)"), name=name)
     # rigid modes, opposed modes, port hull alone (paper B eq. A29)
     velocities = np.concatenate([nmodes, nmodes * sign[:, None], nmodes * (sign[:, None] > 0)], axis=1)
     sol = _solve(section, omega, velocities, g=g)

@@ -129,7 +129,7 @@ def _section_loads(phi0, vel0, nq, wl, nrm, phi_r, onehot, omega, rho):
 def _one_section(section, omega, beta, depth, rho, g, yr, zr, removal, k_max):
     """All sectional quantities of one section over (omega, beta)."""
     ps = bem.PanelSection(section.contours(np.max(omega), depth), depth, irregular_frequency_removal=removal)
-    if not section.automatic:  # warn once per section here; the per-frequency solves below skip the check
+    if not section.auto_panelled:  # warn once per section here; the per-frequency solves below skip the check
         check_panelling(ps.hulls, float(np.max(omega)), depth, g=g, name=section.name or "section", stacklevel=3)
     q, wl = _panel_gauss(ps)
     body = ps.body
