@@ -21,7 +21,10 @@ How many panels: a section built with ``n_panels`` (per hull) or ``panel_size``
 (m) is panelled so; one built with neither (the default) is panelled at solve
 time for an accuracy ``tolerance`` (default 1e-2 of each coefficient curve's
 peak) by :func:`auto_panel_size`, from the hull size, its smallest dimension,
-the gaps between hulls, the keel clearance and the shortest wavelength.
+the gaps between hulls, the keel clearance and the shortest wavelength.  An
+explicit panelling coarser than the same criteria allow at about 5 % of a
+curve's peak gets a :class:`seaload.resolution.ResolutionWarning` from the
+solvers (:func:`check_panelling`).
 """
 
 from dataclasses import dataclass, field, replace
@@ -504,7 +507,9 @@ def auto_panel_size(section, omega_max=None, water_depth=np.inf, *, tolerance=DE
     0.8 % off Ursell's).  The gap between hulls shares the keel clearance's
     count (both are channels between two walls); there is no independent
     twin-hull solution to calibrate it on, only the self-convergence of
-    ``tests/test_sections_defaults.py``.
+    ``tests/test_sections_defaults.py``.  The same lengths
+    (:func:`panelling_criteria`) set the warning thresholds of
+    :func:`check_panelling` for explicit panellings.
 
     Parameters
     ----------
@@ -715,7 +720,7 @@ def check_panelling(contours, omega_max=None, water_depth=np.inf, *, g=9.81, nam
             warnings.warn(
                 f"{name}: {c.name} criterion: {c.what}, {c.length:.4g} m, gets {c.length / h:.3g} panels of "
                 f"{h:.4g} m (mean length on hull {i}), fewer than {c.warn_panels:g} (panels <= {limit:.4g} m); "
-                f"expected error above ~3-6 % of the curves' peaks (measured: {PANELLING_ERRORS[c.name]}); the "
+                f"expected error of about 3-6 % of the curves' peaks or more (measured: {PANELLING_ERRORS[c.name]}); the "
                 f"automatic panelling (no n_panels or panel_size) uses {c.length / c.panels:.4g} m for this "
                 f"criterion ({auto:.4g} m overall)", ResolutionWarning, stacklevel=stacklevel + 1)
     return violated
