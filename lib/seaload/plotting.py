@@ -79,6 +79,32 @@ def line(ax, da, x, *, method=None, xlabel=None, ylabel=None, **kwargs):
     return ax
 
 
+def shared_legend(fig, axes=None, *, fontsize=8, max_columns=4):
+    """One legend for a whole figure, below its panels, where it covers no curve.
+
+    Collects the labelled lines of every panel in order of first appearance
+    (one entry per label), removes the panels' own legends and places the
+    result outside the axes (``constrained_layout`` makes room for it), so a
+    multi-panel figure explains every line style and marker once.
+
+    Returns the legend, or ``None`` if no line is labelled.
+    """
+    axes = np.atleast_1d(fig.axes if axes is None else axes).ravel()
+    entries = {}
+    for ax in axes:
+        if ax.get_legend() is not None:
+            ax.get_legend().remove()
+        if not ax.get_visible():
+            continue
+        for handle, text in zip(*ax.get_legend_handles_labels()):
+            if text and not text.startswith("_") and text not in entries:
+                entries[text] = handle
+    if not entries:
+        return None
+    return fig.legend(list(entries.values()), list(entries), loc="outside lower center",
+                      ncols=min(len(entries), max_columns), fontsize=fontsize)
+
+
 def mark_frequencies(ax, values, *, text=None, **kwargs):
     """Vertical dotted lines at ``values`` (e.g. predicted irregular frequencies), in x-axis units."""
     style = {"color": "0.4", "linestyle": ":", "linewidth": 1.0}
@@ -142,7 +168,7 @@ def coefficient_panels(curves, pairs, x, *, ncols=4, xlabel=None, marks=None, ma
             mark_frequencies(ax, m[(m >= lo) & (m <= hi)], text=mark_label)
     for ax in axes[n:]:
         ax.set_visible(False)
-    axes[0].legend(fontsize=7)
+    shared_legend(fig, axes)
     return fig, axes
 
 
@@ -190,5 +216,5 @@ def family_panels(ds, pairs, x, *, family, style, ncols=4, xlabel=None, family_l
             ax.set_yscale("log")
     for ax in axes[n:]:
         ax.set_visible(False)
-    axes[0].legend(fontsize=7)
+    shared_legend(fig, axes)
     return fig, axes

@@ -784,6 +784,15 @@ CURVE_STYLES = {
 }
 
 
+#: legend names of those values: one vocabulary across the workbook's figures (:data:`seaload.plotting.METHOD_STYLES`)
+CURVE_LABELS = {"3d": "3D", "strip": "strip", "far_field": "far field", "near_field": "near field",
+                "middle_field": "middle field"}
+
+#: A panel whose largest value is below this fraction of the figure's largest is drawn as zero: it vanishes by
+#: symmetry and what the solver returns there is round-off (|f6| of a square barge at 45 deg: 1e-7 of |f1|).
+ROUND_OFF_FRACTION = 1e-6
+
+
 def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=3, xlabel=None):
     """A grid of curve panels: one colour per ``family`` value, one line style per ``style`` value.
 
@@ -810,7 +819,11 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
     fig, axes = plotting.figure(nrows, ncols, width=3.4 * ncols, height=2.7 * nrows, squeeze=False)
     axes = axes.ravel()
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    scale = max(float(np.nanmax(np.abs(p[1].values))) if np.isfinite(p[1].values).any() else 0.0 for p in panels)
     for ax, (title, da, *reference) in zip(axes, panels):
+        if np.isfinite(da.values).any() and float(np.nanmax(np.abs(da.values))) < ROUND_OFF_FRACTION * scale:
+            da = xr.zeros_like(da).where(np.isfinite(da))
+            title = f"{title} = 0 (round-off)"
         styles = da[style].values if style and style in da.dims else [None]
         # the family may be a dimension or a 1-D coordinate along one (e.g. d/a along water_depth)
         family_dim = None
@@ -828,18 +841,19 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
                 if si == 0 and f is not None:
                     lab = f"{family_label or family} = {f:g}"
                 if fi == 0 and s is not None:
-                    lab = f"{lab}, {s}" if lab else str(s)
+                    name = CURVE_LABELS.get(str(s), str(s))
+                    lab = f"{lab}, {name}" if lab else name
                 ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
                         **CURVE_STYLES.get(str(s), {}))
-        ref_lines = [_plot_reference(ax, ref, x, family_dim, colours) for ref in reference]
-        if ref_lines and ax is not axes[0]:   # name the reference curves where they are drawn
-            ax.legend(handles=ref_lines, fontsize=7)
+        for ref in reference:
+            _plot_reference(ax, ref, x, family_dim, colours)
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(xlabel or x)
+        if da.attrs.get("long_name"):
+            ax.set_ylabel(plotting.label(da), fontsize=8)
     for ax in axes[n:]:
         ax.set_visible(False)
-    if axes[0].get_legend_handles_labels()[0]:
-        axes[0].legend(fontsize=7)
+    plotting.shared_legend(fig, axes)
     return fig, axes
 
 

@@ -319,5 +319,5 @@ def plot_curves(panels, x="x", *, ncols=2, xlabel=None, ylabel=None):
         ax.set_ylabel(ylabel or "")
     for ax in axes[len(panels):]:
         ax.set_visible(False)
-    axes[0].legend(fontsize=7)
+    plotting.shared_legend(fig, axes)
     return fig, axes

@@ -447,7 +447,7 @@ def plot_beam_over_draft(ds, panels, *, x="omega"):
                 plotting.line(ax, da, x, color=colours[i % len(colours)], label=label, **style)
         ax.set_title(title, fontsize=9)
         ax.set_ylim(bottom=0.0)
-    axes[0].legend(fontsize=7)
+    plotting.shared_legend(fig, axes)
     return fig, axes
 
 
@@ -536,5 +536,5 @@ def plot_case(panels, x, *, ncols=3, xlabel=None):
         ax.set_ylim(bottom=0.0)
     for ax in axes[n:]:
         ax.set_visible(False)
-    axes[0].legend(fontsize=7)
+    plotting.shared_legend(fig, axes)
     return fig, axes

@@ -777,7 +777,7 @@ def plot_method_panels(panels, *, ncols=2, x="lambda_over_L"):
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_title(title, fontsize=9)
         ax.set_ylim(bottom=0)
-        ax.legend(fontsize=6)
     for ax in axes[n:]:
         ax.set_visible(False)
+    plotting.shared_legend(fig, axes)
     return fig, axes

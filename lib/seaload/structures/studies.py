@@ -492,6 +492,5 @@ def panel_figure(panels, *, ncols=3, xlabel="λ / L (L = 80.6 m)", xscale="log",
         ax.set_ylabel(ylabel)
     for ax in axes[n:]:
         ax.set_visible(False)
-    richest = max(axes[:n], key=lambda a: len(a.get_lines()))
-    richest.legend(fontsize=6)
+    plotting.shared_legend(fig, axes)
     return fig, axes
