@@ -820,6 +820,7 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
     axes = axes.ravel()
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     scale = max(float(np.nanmax(np.abs(p[1].values))) if np.isfinite(p[1].values).any() else 0.0 for p in panels)
+    ylabels = []
     for ax, (title, da, *reference) in zip(axes, panels):
         if np.isfinite(da.values).any() and float(np.nanmax(np.abs(da.values))) < ROUND_OFF_FRACTION * scale:
             da = xr.zeros_like(da).where(np.isfinite(da))
@@ -849,8 +850,12 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
             _plot_reference(ax, ref, x, family_dim, colours)
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(xlabel or x)
-        if da.attrs.get("long_name"):
-            ax.set_ylabel(plotting.label(da), fontsize=8)
+        ylabels.append(plotting.label(da) if da.attrs.get("long_name") else "")
+    if len(set(ylabels)) == 1 and ylabels[0]:       # one quantity in every panel: its definition once
+        fig.supylabel(ylabels[0], fontsize=8)
+    else:
+        for ax, text in zip(axes, ylabels):
+            ax.set_ylabel(text, fontsize=8)
     for ax in axes[n:]:
         ax.set_visible(False)
     plotting.shared_legend(fig, axes)
