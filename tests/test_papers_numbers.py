@@ -41,6 +41,11 @@ def test_one_row_per_label():
 def test_compact_is_rounded():
     t = compare_stated(_S, {"x": 2.123456, "y": -4.4})
     assert compact(t) == "x: paper 2, ours 2.12  +6 %  > 5 %\ny: paper -4, ours -4.4  -10 %  > 5 %"
+    big = (Stated("v", "C", "C-T0", "volume", 25320.0, "m3", "nowhere"),)
+    # three significant figures without an exponent; the paper's value as printed
+    assert compact(compare_stated(big, {"v": 25276.2})) == "v: paper 25320, ours 25300  +0 %"
+    # a round-off below the paper value prints as +0 %, as one above it (deterministic across machines)
+    assert compact(compare_stated(big, {"v": 25320.0 * (1 - 1e-15)})) == compact(compare_stated(big, {"v": 25320.0}))
 
 
 @pytest.mark.parametrize("bad", [{"x": np.nan}, {"x": np.inf}, {"x": "1.0"}, {"x": True}, {"z": 1.0}])

@@ -153,6 +153,12 @@ STATED = (
            "about G assumed"),
     Stated("D-F16 KG", "D", "D-F16", "centre of gravity above keel, 120 x 40 x 2 m barge", 2.0, "m",
            f"{_D} l. 1795: \"KG = 2m\"", "draft '2m' (a/h = 10); D-T1 suggests 2.5 m is possible"),
+    Stated("D-F16 i_x", "D", "D-F16", "roll radius of gyration, 2 m draft barge", 15.0, "m",
+           f"{_D} l. 1809: \"Radii of gyration iX 15.0 in\"", "about G assumed"),
+    Stated("D-F16 i_y", "D", "D-F16", "pitch radius of gyration, 2 m draft barge", 42.0, "m",
+           f"{_D} l. 1811: \"42.0 in\"", "about G assumed"),
+    Stated("D-F16 i_z", "D", "D-F16", "yaw radius of gyration, 2 m draft barge", 44.3, "m",
+           f"{_D} l. 1815: \"44.3 in\"", "about G assumed"),
     Stated("D-F7 KG", "D", "D-F7", "centre of gravity above keel, 60 x 40 x 5.4 m barge (Figs. 7-8)", 5.40, "m",
            f"{_D} l. 803-805: \"KG =\" ... \"5.40m\""),
     Stated("D-F7 i_x", "D", "D-F7", "roll radius of gyration", 14.40, "m", f"{_D} l. 803: \"= 14.40 In\"",
@@ -255,13 +261,15 @@ def compare_stated(stated, ours, *, threshold=THRESHOLD):
 
 
 def compact(table, digits=3):
-    """Deterministic text of a :func:`compare_stated` table: paper and ours to ``digits`` significant figures,
-    the difference in whole per cent (for the notebooks' NBVAL_CHECK_OUTPUT cells)."""
+    """Deterministic text of a :func:`compare_stated` table (for the notebooks' NBVAL_CHECK_OUTPUT cells): the
+    paper's value as stated, ours to ``digits`` significant figures (positional, 25276 -> 25300), the difference in
+    whole per cent."""
     lines = []
     for r in table.to_dict("records"):
         missing = np.isnan(r["ours"])
-        ours = "not computed" if missing else f"{r['ours']:.{digits}g}"
-        diff = "" if missing else f"  {r['difference_%']:+.0f} %"
+        ours = "not computed" if missing else np.format_float_positional(r["ours"], precision=digits, unique=False,
+                                                                          fractional=False, trim="-")
+        diff = "" if missing else f"  {int(np.round(r['difference_%'])):+d} %"   # int: no "-0 %" from round-off
         flag = f"  {r['flag']}" if r["flag"] and not missing else ""
-        lines.append(f"{r['quantity']}: paper {r['paper']:.{digits}g}, ours {ours}{diff}{flag}")
+        lines.append(f"{r['quantity']}: paper {r['paper']:g}, ours {ours}{diff}{flag}")
     return "\n".join(lines)
