@@ -16,11 +16,14 @@ def test_difference_is_relative_to_the_paper_value():
 
 
 def test_flag_threshold_is_strict_and_symmetric():
-    # 2 * 1.05 and 2 * 0.95 sit at the threshold up to rounding: 2.1 -> +5.000000000000004 %, 1.9 -> -5.000000000000004 %
-    t = compare_stated(_S, {"x": 2.09, "y": -4.0 * 0.94})
+    t = compare_stated(_S, {"x": 2.09, "y": -4.0 * 0.94})   # +4.5 %, +6 %
     assert t.flag.tolist() == ["", "> 5 %"]
-    t = compare_stated(_S, {"x": 1.8, "y": -4.1})
+    t = compare_stated(_S, {"x": 1.8, "y": -4.1})           # -10 %, -2.5 %
     assert t.flag.tolist() == ["> 5 %", ""]
+    # exactly at the threshold (binary-exact: 2.5 / 2 - 1 = 0.25) is not flagged, just above it is
+    assert compare_stated(_S, {"x": 2.5}, threshold=0.25).flag.iloc[0] == ""
+    assert compare_stated(_S, {"x": 1.5}, threshold=0.25).flag.iloc[0] == ""
+    assert compare_stated(_S, {"x": 2.5 + 1e-12}, threshold=0.25).flag.iloc[0] == "> 25 %"
     assert compare_stated(_S, {"x": 2.09}, threshold=0.01).flag.iloc[0] == "> 1 %"
 
 

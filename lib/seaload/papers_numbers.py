@@ -16,8 +16,9 @@ rounded for the ``NBVAL_CHECK_OUTPUT`` cells.
 
 Example::
 
-    from seaload.papers_numbers import stated, compare_stated
-    table = compare_stated(stated(refs=("A-F5",)), {"A-F5 heave irregular frequency, appendix": 1.524, ...})
+    from seaload.papers_numbers import compact, compare_stated, stated
+    table = compare_stated(stated("C-F12"), {"C-F12 sway peak": {"improved strip": 0.615, "3D": 0.618}})
+    print(compact(table))   # C-F12 sway peak (improved strip): paper 0.64, ours 0.615  -4 % ...
 """
 
 from dataclasses import dataclass
