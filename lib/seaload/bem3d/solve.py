@@ -38,6 +38,7 @@ from ..constants import DEFAULTS
 from ..waves import check_omega, check_water_depth, wavenumber
 from ._mesh import max_edge_length
 from .bodies import ResolutionWarning, check_body, max_panel_size
+from .engine import ReflectionEngine
 from .green import KD_SWITCH, FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
 
 LOG = logging.getLogger(__name__)
@@ -107,11 +108,15 @@ def make_solver(method=DEFAULT_METHOD, *, body=None, water_depth=np.inf):
     Returns
     -------
     capytaine.BEMSolver
-        With :func:`make_green_function`'s Green function.
+        With :func:`make_green_function`'s Green function and the
+        :class:`seaload.bem3d.engine.ReflectionEngine` (mirror-symmetric
+        meshes in a half or a quarter of the dense-matrix memory, matrices of
+        one frequency freed before the next).
     """
     if method not in ("direct", "indirect"):
         raise ValueError(f"method must be 'direct' or 'indirect', got {method!r}")
-    return cpt.BEMSolver(green_function=make_green_function(body, water_depth), method=method)
+    return cpt.BEMSolver(engine=ReflectionEngine(green_function=make_green_function(body, water_depth)),
+                         method=method)
 
 
 def _check_wave_direction(wave_direction):
@@ -198,19 +203,33 @@ MAX_MEMORY_ENV = "SEALOAD_MAX_MATRIX_GIB"
 MATRICES_HELD = 3
 
 
+def symmetry_factor(mesh):
+    """Fraction of the plain dense-matrix memory that a (possibly symmetric) Capytaine mesh needs.
+
+    One mirror plane (``ReflectionSymmetricMesh``): 1/2, two nested planes: 1/4 -- S, D and the LU factors
+    of :class:`seaload.bem3d.engine.ReflectionEngine` are 2 or 4 blocks of (n/2)^2 or (n/4)^2 entries.  A
+    rotation symmetry of order N (``RotationSymmetricMesh``, Capytaine's own FFT block diagonalisation, which
+    keeps the N transformed blocks beside their LU copies): 4/3 / N, Capytaine's own estimate
+    (``DefaultMatrixEngine.compute_ram_estimation``).  Plain mesh: 1.
+    """
+    from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh, RotationSymmetricMesh
+
+    if isinstance(mesh, ReflectionSymmetricMesh):
+        nested = isinstance(mesh.half, ReflectionSymmetricMesh)
+        return 0.25 if nested else 0.5
+    if isinstance(mesh, RotationSymmetricMesh):
+        return 4.0 / 3.0 / mesh.n
+    return 1.0
+
+
 def matrix_memory(body):
     """Estimated bytes of the dense matrices of one frequency of ``body`` (hull and lid panels).
 
-    Each mirror symmetry of the mesh (Capytaine's ``ReflectionSymmetricMesh``, nested for two planes) halves
-    the stored blocks; complex128 entries.
+    :data:`MATRICES_HELD` complex128 n x n matrices (n hull + lid panels) times :func:`symmetry_factor`.
     """
     mesh = body.mesh_including_lid
     n = int(mesh.nb_faces)
-    reflections = 0
-    while type(mesh).__name__ == "ReflectionSymmetricMesh":
-        reflections += 1
-        mesh = mesh.half
-    return MATRICES_HELD * 16 * n * n / 2 ** reflections
+    return MATRICES_HELD * 16 * n * n * symmetry_factor(mesh)
 
 
 def memory_limit():
