@@ -45,13 +45,13 @@ def _relative_difference(a, b):
     return float(np.abs(a - b).max() / np.abs(b).max())
 
 
-def _solve(body, omega, water_depth=np.inf, solver=None):
+def _solve(body, omega, water_depth=np.inf, solver=None, method=DEFAULT_METHOD):
     """Added mass, damping, excitation of one frequency and two headings, and the RAOs (paper A's mass model)."""
     beta = [np.pi, np.pi / 2]
     problems = [cpt.RadiationProblem(body=body, omega=omega, radiating_dof=d, water_depth=water_depth)
                 for d in body.dofs] + [cpt.DiffractionProblem(body=body, omega=omega, wave_direction=b,
                                                               water_depth=water_depth) for b in beta]
-    solver = solver or make_solver(body=body, water_depth=water_depth)
+    solver = solver or make_solver(method, body=body, water_depth=water_depth)
     ds = cpt.assemble_dataset(solver.solve_all(problems, progress_bar=False), hydrostatics=True)
     return ds
 
@@ -65,21 +65,22 @@ def _compare(a, b, mass_model, tol):
 
 # paper A's hulls at coarse panels: two mirror planes with a lid (F1 box), one plane with a lid (F3, the triangular
 # deck), two planes without a lid (F4, the clustered thin barge); one frequency, head and beam seas
-CASES = [("F1", 0.2, 5.0, 2), pytest.param("F3", 12.0, 0.6, 1, marks=pytest.mark.slow),
-         pytest.param("F4", 0.3, 5.0, 2, marks=pytest.mark.slow)]
+CASES = [("F1", 0.2, 5.0, 2, "direct"), pytest.param("F1", 0.2, 5.0, 2, "indirect", marks=pytest.mark.slow),
+         pytest.param("F3", 12.0, 0.6, 1, "direct", marks=pytest.mark.slow),
+         pytest.param("F4", 0.3, 5.0, 2, "direct", marks=pytest.mark.slow)]
 
 
 @pytest.mark.filterwarnings("ignore::seaload.bem3d.bodies.ResolutionWarning")   # coarse lids: same in both solves
-@pytest.mark.parametrize("figure, panel_size, omega, planes", CASES)
-def test_engine_gives_capytaines_symmetric_solution(figure, panel_size, omega, planes):
+@pytest.mark.parametrize("figure, panel_size, omega, planes, method", CASES)
+def test_engine_gives_capytaines_symmetric_solution(figure, panel_size, omega, planes, method):
     # Same mesh, same matrices: only the storage and the LU (four (n/4)^2 blocks against Capytaine's two (n/2)^2
     # ones) differ, so round-off only: measured <= 2e-15 (ci meshes, 2 frequencies), bound 1e-12.
     case = sd.paper_a_case(figure)
     body = case.full_body(panel_size)
     n = body.mesh_including_lid.nb_faces
     assert matrix_memory(body) == MATRICES_HELD * 16 * n * n / 2 ** planes   # the mirror planes were detected
-    stock = cpt.BEMSolver(green_function=make_green_function(body), method=DEFAULT_METHOD)
-    _compare(_solve(body, omega), _solve(body, omega, solver=stock), case.mass_model, 1e-12)
+    stock = cpt.BEMSolver(green_function=make_green_function(body), method=method)
+    _compare(_solve(body, omega, method=method), _solve(body, omega, solver=stock), case.mass_model, 1e-12)
 
 
 def test_symmetric_and_plain_meshes_agree_on_the_clustered_barge():
@@ -145,3 +146,18 @@ def test_one_frequency_holds_the_estimated_matrices():
         tracemalloc.stop()
         assert peaks[-1] < 1.25 * matrix_memory(b)
     assert peaks[1] > 3 * peaks[0]
+
+
+def test_memory_guard_counts_the_symmetry(monkeypatch):
+    # A limit between the quarter-mesh estimate and the plain one: the symmetric body passes the guard that
+    # solve_body runs first, its plain twin (four times the matrices) is refused before anything is built.
+    from seaload.bem3d import solve_body
+    from seaload.bem3d.solve import MAX_MEMORY_ENV, check_memory
+
+    body = sd.paper_a_case("F4").full_body(0.3)
+    plain = plain_body(body)
+    assert matrix_memory(plain) == 4 * matrix_memory(body)
+    monkeypatch.setenv(MAX_MEMORY_ENV, str(2 * matrix_memory(body) / 2**30))
+    check_memory(body)
+    with pytest.raises(MemoryError, match=f"{plain.mesh.nb_faces} panels need about"):
+        solve_body(plain, [5.0])

@@ -16,6 +16,11 @@ hydrostatics when the body has a centre of mass), made reproducible:
   deterministic fit; Capytaine's default ``"python"`` fit randomises its
   sampling interval);
 * a fresh Green function per call, so no state is shared between calls;
+* the matrix engine is :class:`seaload.bem3d.engine.ReflectionEngine`: Capytaine's, but mirror-symmetric
+  meshes (every builder of :mod:`seaload.bem3d.bodies` detects its planes) are stored and factorised in a half
+  or a quarter of the plain memory, and each frequency's matrices are freed before the next (Capytaine 3.0
+  kept them all: 12-15 GB on paper A's thin barges); :func:`check_memory` refuses, before building them,
+  matrices above ``$SEALOAD_MAX_MATRIX_GIB``;
 * attributes: seaload and Capytaine versions, panel counts and the
   parameters (strings and numbers only).
 
@@ -210,7 +215,9 @@ def symmetry_factor(mesh):
     of :class:`seaload.bem3d.engine.ReflectionEngine` are 2 or 4 blocks of (n/2)^2 or (n/4)^2 entries.  A
     rotation symmetry of order N (``RotationSymmetricMesh``, Capytaine's own FFT block diagonalisation, which
     keeps the N transformed blocks beside their LU copies): 4/3 / N, Capytaine's own estimate
-    (``DefaultMatrixEngine.compute_ram_estimation``).  Plain mesh: 1.
+    (``DefaultMatrixEngine.compute_ram_estimation``; tracemalloc peak of one frequency / estimate: 1.09 on the
+    2176-panel truncated cylinder, N = 64).  Plain mesh: 1 (measured 1.00-1.01).  Measured for two planes with
+    the lid: 1.13 (tests/test_bem3d_engine.py).
     """
     from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh, RotationSymmetricMesh
 
