@@ -4,18 +4,19 @@ Capytaine 3.0 (``capytaine.bem.engines.DefaultMatrixEngine``) builds the
 influence matrices of a mesh with m = 2 (one mirror plane) or m = 4 (two
 planes, ``ReflectionSymmetricMesh`` nested) mirror images as their first
 column of m blocks, ``n x n/m`` entries each.  Two things in its linear
-algebra undo most of that saving, measured on paper A's 2784-panel thin
-barge (``benchmarks/memory_a_shallow.py``):
+algebra undo most of that saving, measured on paper A's 2784-2792-panel thin
+barges (``benchmarks/memory_a_shallow.py``):
 
 * ``NestedBlockCirculantMatrix.to_BlockCirculantMatrix`` is a method under
   ``functools.lru_cache`` (maxsize 128): the cache holds every S and D matrix
   of every frequency, with their re-blocked copies, until 128 of them have
-  been made -- about 190 MB per frequency on that barge, 12-15 GB over paper
-  A's 60 frequencies (GitHub issue 18 of the workbook);
-* the LU factorisation of a two-plane matrix re-blocks it as a 2 x 2
-  circulant of (n/2)^2 blocks and factorises two of those: half the plain
-  memory and a quarter of its LU work, where the four (n/4)^2 blocks of the
-  group's block diagonalisation need a quarter and a sixteenth.
+  been made -- 0.19 GiB more per frequency on that barge (measured), 12-15 GB
+  over paper A's 60 frequencies (GitHub issue 18 of the workbook);
+* a two-plane matrix is re-blocked as a 2 x 2 circulant of (n/2)^2 blocks
+  (for S @ x and for the LU), and the LU factorises two (n/2)^2 blocks, copied:
+  S, D, their re-blocked copies, the two sums and their factors make 2.5 n^2
+  entries, against 3 n^2 for a plain mesh, and n^3/4 of LU work where the
+  four (n/4)^2 blocks of the group's block diagonalisation need n^3/16.
 
 :class:`ReflectionEngine` builds the same matrices (same Green function
 calls, same entries) and only changes what is stored and how it is solved:
