@@ -67,10 +67,13 @@ _API = {
     "morison_model": "morison",
     "structure": "structures",
     **dict.fromkeys(("peak_resolution", "resolve_peaks"), "grids"),
+    **dict.fromkeys(("scatter_diagram", "north_atlantic_scatter", "sea_state_statistics", "long_term_exceedance",
+                     "level_at_exceedance", "return_level", "environmental_contour", "contour_extremes"),
+                    "statistics"),
 }
 
 _SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "paths", "plotting",
-                "sections", "shallow", "spectra", "strip", "structures", "sweep", "waves", "workbook")
+                "sections", "shallow", "spectra", "statistics", "strip", "structures", "sweep", "waves", "workbook")
 
 __all__ = sorted(_API)
 
