@@ -210,6 +210,17 @@ def test_heading_distribution_long_crested_selects_the_rao_directions():
     xr.testing.assert_allclose(short["sigma"].isel(heading=0, drop=True), long["sigma"], rtol=1e-12)
 
 
+def test_sea_state_statistics_rejects_bad_sea_states():
+    omega = np.linspace(0.1, 3.0, 50)
+    rao = xr.DataArray(np.ones(omega.size) + 0j, dims="omega", coords={"omega": omega})
+    with pytest.raises(ValueError, match="hs > 0"):
+        st.sea_state_statistics(rao, [0.0, 2.0], [8.0, 9.0])
+    with pytest.raises(ValueError, match="period_name"):
+        st.sea_state_statistics(rao, [2.0], [8.0], period_name="t1")
+    with pytest.raises(ValueError, match="hs > gamma"):
+        st.DNV_NORTH_ATLANTIC.to_u(0.5, 8.0)
+
+
 # ---------------------------------------------------------------------------- Monte Carlo
 
 

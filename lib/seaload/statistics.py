@@ -296,8 +296,8 @@ def sea_state_statistics(rao, hs, period, *, period_name="tz", omega=None, wave_
     heading_probability : xarray.DataArray, optional
         Probabilities of the main direction of propagation (dim ``heading``, rad, summing to 1).  Long-crested
         seas need the headings on the rao's ``wave_direction`` grid; with ``spreading_s`` each heading is the
-        main direction of the spreading.  The outputs gain the dim ``heading`` (weight them with
-        ``heading_probability``, as :func:`long_term_exceedance` does when given ``probability`` times it).
+        main direction of the spreading.  The outputs gain the dim ``heading``; give
+        :func:`long_term_exceedance` the joint probability ``scatter * heading_probability``.
 
     Returns
     -------
@@ -727,7 +727,7 @@ def short_term_extreme(sigma, response_period, *, fractile=0.9, duration_s=SEA_S
 
     With ``N = duration/T_r`` independent Rayleigh maxima, ``P(max <= x) = (1 - exp(-x^2/2 sigma^2))^N``, so
     the ``fractile`` value is ``sigma sqrt(-2 ln(1 - fractile^(1/N)))`` (the 90 % fractile of a 3-h maximum
-    is about 4.2-4.4 sigma for response periods of 5-15 s).  The most probable maximum is the 1/e = 37 %
+    is 4.46, 4.30 and 4.20 sigma for response periods of 5, 10 and 15 s).  The most probable maximum is the 1/e = 37 %
     fractile, ~ ``sigma sqrt(2 ln N)``.
     """
     f = float(fractile)
