@@ -15,3 +15,4 @@ os.environ.setdefault("SEALOAD_CACHE_DIR", os.path.join(_out, "cache"))
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
+os.environ.setdefault("SEALOAD_PROGRESS", "0")  # no progress bars in the notebooks nbval runs (seaload.progress)

@@ -6,7 +6,6 @@ and cheap; each call leaves a file in a folder given as a fixed parameter, so
 calls are counted across worker processes.
 """
 
-import io
 import multiprocessing
 import os
 import signal
@@ -379,25 +378,6 @@ def test_combine_ragged_cases_aligned_with_nan():
         out = sw.combine_cases([reference(1.0, 0, OMEGA), short], values)
     np.testing.assert_array_equal(out.omega.values, OMEGA)
     assert np.isnan(out.added_mass.sel(a=2.0, omega=OMEGA[2]))
-
-
-class _Tty(io.StringIO):
-    def isatty(self):
-        return True
-
-
-def test_progress_bar_only_on_a_tty():
-    tty, pipe = _Tty(), io.StringIO()
-    for stream in (tty, pipe):
-        bar = sw._ProgressBar("sweep toy", 2, stream=stream)
-        bar.update()
-        bar.update()
-        bar.close()
-    assert "2/2 cases" in tty.getvalue()
-    assert pipe.getvalue() == ""
-    quiet = _Tty()
-    sw._ProgressBar("sweep toy", 2, stream=quiet, enabled=False).update()
-    assert quiet.getvalue() == ""
 
 
 @pytest.mark.slow  # three interpreters to start (scheduler, two workers): 60 s on the loaded 2-core machine

@@ -274,7 +274,7 @@ def test_kernel_env_and_native_kernel_spec(tmp_path):
     build = tmp_path / "build"
     repo = tmp_path / "repo"
     assert kernel.kernel_env("paper", build, environ={}, committed_root=repo) == {
-        **kernel.THREAD_ENV, kernel.OUTPUT_DIR_ENV: str(repo)}
+        **kernel.THREAD_ENV, "SEALOAD_PROGRESS": "0", kernel.OUTPUT_DIR_ENV: str(repo)}
     assert kernel.kernel_env("paper", build, environ={})[kernel.OUTPUT_DIR_ENV] == str(build / "paper-output")
     assert kernel.kernel_env("ci", build, environ={})[kernel.OUTPUT_DIR_ENV] == str(build / "ci-output")
     assert kernel.OUTPUT_DIR_ENV not in kernel.kernel_env("ci", build, environ={kernel.OUTPUT_DIR_ENV: "/x"})

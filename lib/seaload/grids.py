@@ -45,6 +45,8 @@ import warnings
 import numpy as np
 import xarray as xr
 
+from .progress import ProgressBar
+
 __all__ = ["resolve_peaks", "peak_resolution", "refinement_summary", "PeakResolutionWarning", "interior_maxima"]
 
 #: A peak is accepted only if the parabola through it and its neighbours raises it by less than
@@ -445,6 +447,7 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
     reference_attrs = dict(ds.attrs)
     solves, added = 1, []
     previous, stop = None, None
+    bar = ProgressBar("resolve_peaks", max_rounds, unit="rounds at most")
     for round_ in range(max_rounds + 1):
         x = ds[dim].values
         curve_set = _curve_set(ds, curves, dim, zero_tol, x)
@@ -467,6 +470,8 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         ds = _merge(ds, _solve_checked(solve, np.sort(points), dim, reference_attrs), dim)
         solves += 1
         added.append(len(points))
+        bar.update()
+    bar.close()
 
     unresolved = [r for r in rows if not r["converged"]]
     record = {

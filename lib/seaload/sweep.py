@@ -41,6 +41,7 @@ import pandas as pd
 import xarray as xr
 
 from .io import cached, canonical_json, finalize_dataset
+from .progress import ProgressBar
 
 LOG = logging.getLogger(__name__)
 
@@ -356,39 +357,6 @@ def _dask_client(client, scheduler_address, n_workers, threads_per_worker, n_cas
         yield new_client
 
 
-class _ProgressBar:
-    """A one-line text bar on a tty stream (stderr), or nothing."""
-
-    def __init__(self, label, total, stream=None, enabled=True):
-        self.label, self.total, self.done = label, total, 0
-        self.stream = stream if stream is not None else sys.stderr
-        isatty = getattr(self.stream, "isatty", None)
-        self.enabled = bool(enabled and total and isatty is not None and isatty())
-        self.start = time.monotonic()
-        self._draw()
-
-    def update(self, n=1):
-        self.done += n
-        self._draw()
-
-    def close(self):
-        if self.enabled:
-            self.stream.write("\n")
-            self.stream.flush()
-            self.enabled = False
-
-    def _draw(self):
-        if not self.enabled:
-            return
-        width = 30
-        filled = int(width * self.done / self.total)
-        elapsed = time.monotonic() - self.start
-        self.stream.write(
-            f"\r{self.label}: [{'#' * filled}{' ' * (width - filled)}] {self.done}/{self.total} cases {elapsed:.0f} s"
-        )
-        self.stream.flush()
-
-
 def _run_missing(client, solver, missing, fixed, name, cache_dir, bar):
     """Compute the ``missing`` cases (``index -> (case, parameters)``) and store them as they arrive.
 
@@ -523,7 +491,7 @@ def sweep(solver, grid, *, name, client=None, scheduler_address=None, n_workers=
     LOG.info("sweep %s: %d cases, %d in cache, %d to compute", name, len(cases), len(datasets), len(missing))
 
     if missing:
-        bar = _ProgressBar(f"sweep {name}", len(missing), enabled=progress)
+        bar = ProgressBar(f"sweep {name}", len(missing), unit="cases", enabled=progress)
         try:
             with _dask_client(client, scheduler_address, n_workers, threads_per_worker, len(missing)) as dask_client:
                 datasets.update(_run_missing(dask_client, solver, missing, fixed, name, cache_dir, bar))

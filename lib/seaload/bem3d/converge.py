@@ -81,6 +81,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..progress import progress
 from .solve import solve_body
 
 LOG = logging.getLogger(__name__)
@@ -392,7 +393,7 @@ def converge(make_body, omega, *, resolutions, wave_direction=0.0, water_depth=n
         raise ValueError(f"representative panel sizes {np.round(h, 6).tolist()} m: consecutive meshes must differ "
                          "by 5 % at least (meshes too similar)")
     datasets = [solve_body(b, omega, wave_direction, water_depth=water_depth, method=method, **kwargs)
-                for b in bodies]
+                for b in progress(bodies, "converge", unit="meshes")]
     fine = datasets[0]
     out = fine.copy()
     for name in _REAL_VARIABLES + _COMPLEX_VARIABLES:

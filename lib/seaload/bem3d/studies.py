@@ -39,6 +39,7 @@ import xarray as xr
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
 from ..io import combined_provenance, finalize_dataset
+from ..progress import progress
 from ..motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
 from ..waves import wavenumber
 from .bodies import box_barge
@@ -571,7 +572,7 @@ def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["
     if (ka is None) == (omega is None):
         raise ValueError("give exactly one of ka or omega")
     parts = []
-    for d in water_depths:
+    for d in progress(water_depths, f"{getattr(study, '__name__', 'study')} over depth", unit="depths"):
         w = omega if ka is None else omega_from_ka(ka, barge.half_beam, d, g)
         ds = study(barge, w, water_depth=float(d), g=g, **kwargs).drop_vars("water_depth")
         if ka is not None:

@@ -113,13 +113,8 @@ def _cached_locked(path, key, parameters, compute):
         except Exception as exc:  # damaged, truncated, foreign: recompute, never crash on the cache
             LOG.warning("unreadable cache entry %s (%s): recomputing", path, exc)
     ds = compute()
-    # an entry carries its provenance like any saved dataset: the cache key's parameters, the computation's name
-    missing = {}
-    if "parameters" not in ds.attrs:
-        missing["parameters"] = parameters
-    if "method" not in ds.attrs:
-        missing["method"] = getattr(compute, "__qualname__", type(compute).__name__)
-    if SCHEMA_ATTR not in ds.attrs or missing:
-        ds = finalize_dataset(ds, **missing)
-    save_dataset(ds.assign_attrs({KEY_ATTR: key}), path)
+    if SCHEMA_ATTR not in ds.attrs:
+        ds = finalize_dataset(ds, parameters=parameters)
+    # an internal entry: its key carries the parameters; the provenance rule is for the datasets of data/
+    save_dataset(ds.assign_attrs({KEY_ATTR: key}), path, require_provenance=False)
     return ds

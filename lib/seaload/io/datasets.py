@@ -232,7 +232,7 @@ def payload_checksum(ds):
     return h.hexdigest()
 
 
-def save_dataset(ds, path):
+def save_dataset(ds, path, *, require_provenance=True):
     """Write ``ds`` to ``path`` (netCDF-4 via h5netcdf), atomically.
 
     The file is written to a temporary name in the same folder and renamed
@@ -246,6 +246,8 @@ def save_dataset(ds, path):
         attrs :data:`PROVENANCE_ATTRS` and named dimensions (else ValueError).
     path : str or pathlib.Path
         Target file, conventionally ``seaload.paths.DATA / "<notebook stem>.nc"``.
+    require_provenance : bool, default True
+        False only for the solve cache's internal entries (:func:`seaload.io.cached`), keyed on their parameters.
 
     Returns
     -------
@@ -255,7 +257,7 @@ def save_dataset(ds, path):
     path = Path(path)
     if SCHEMA_ATTR not in ds.attrs:
         raise ValueError("save_dataset expects a dataset passed through seaload.io.finalize_dataset")
-    missing = [key for key in PROVENANCE_ATTRS if key not in ds.attrs]
+    missing = [key for key in PROVENANCE_ATTRS if key not in ds.attrs] if require_provenance else []
     if missing:
         raise ValueError(f"save_dataset: the dataset has no {', '.join(missing)} attr(s); pass parameters= and method= "
                          "to seaload.io.finalize_dataset (stacked studies: seaload.io.combined_provenance)")

@@ -52,10 +52,12 @@ def kernel_env(resolution, build_dir, environ=None, *, committed_root=None):
     Returns
     -------
     dict of str to str
-        :data:`THREAD_ENV`, plus ``SEALOAD_OUTPUT_DIR`` unless inherited.
+        :data:`THREAD_ENV`, ``SEALOAD_PROGRESS=0`` (:mod:`seaload.progress`), plus ``SEALOAD_OUTPUT_DIR`` unless
+        inherited.
     """
     environ = os.environ if environ is None else environ
     env = dict(THREAD_ENV)
+    env["SEALOAD_PROGRESS"] = "0"    # seaload.progress: no bars in executed notebooks (stored outputs stay identical)
     if OUTPUT_DIR_ENV not in environ:
         env[OUTPUT_DIR_ENV] = str(committed_root if committed_root is not None else build_dir / f"{resolution}-output")
     return env
