@@ -18,7 +18,7 @@ import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
 from seaload import workbook
-from seaload.workbook import cli, discovery, kernel, storing
+from seaload.workbook import cli, discovery, kernel, progress, storing
 from seaload.workbook.runner import CellFailure, plan
 
 KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
@@ -439,3 +439,18 @@ def test_killed_run_leaves_a_marked_incomplete_copy_replaced_by_the_next_run(nbd
     workbook.run(["D_slow"], resolution="ci", notebooks_dir=nbdir, build_dir=build)
     assert (build / "notebooks" / "D_slow.ipynb").exists()
     assert not (build / "notebooks" / "D_slow.incomplete.ipynb").exists()
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="reads Linux's /proc")
+def test_kernel_usage_reads_the_peak_memory_of_the_kernels_children():
+    # a child that holds 200 MB and names itself like a kernel: its peak resident set is at least that
+    code = "import sys, time; x = bytearray(200_000_000); x[::4096] = b'1' * len(x[::4096]); print('ready', flush=True); time.sleep(30)"
+    child = subprocess.Popen([sys.executable, "-c", code, "ipykernel_launcher"], stdout=subprocess.PIPE, text=True)
+    try:
+        assert child.stdout.readline().strip() == "ready"
+        peak, cpu = progress.kernel_usage()
+        assert peak >= 200_000_000 and peak < 2_000_000_000 and cpu >= 0.0
+    finally:
+        child.kill()
+        child.wait()
+    assert progress.kernel_usage(parent_pid=child.pid) == (None, None)   # no kernel below that process

@@ -101,6 +101,10 @@ class NotebookResult:
     stored : bool
         Whether the source notebook was rewritten (``store_outputs``; false
         if its bytes were already identical).
+    kernel_usage : (int or None, float or None)
+        Peak resident memory (bytes) and CPU time (s) of the notebook's
+        kernel (:func:`seaload.workbook.progress.kernel_usage`; ``None``
+        where not measured).
     """
 
     name: str
@@ -108,6 +112,7 @@ class NotebookResult:
     elapsed: float
     failure: CellFailure | None = None
     stored: bool = False
+    kernel_usage: tuple = (None, None)
 
     @property
     def ok(self):
@@ -263,7 +268,8 @@ def _execute(job):
         _finish_copy(running, job.output)
         return NotebookResult(job.name, job.output, time.perf_counter() - start, _failure_from(exc, positions))
     _finish_copy(running, job.output)
-    return NotebookResult(job.name, job.output, time.perf_counter() - start, stored=stored)
+    return NotebookResult(job.name, job.output, time.perf_counter() - start, stored=stored,
+                          kernel_usage=progress.last_usage(job.name))
 
 
 def incomplete_path(output):
@@ -352,8 +358,12 @@ def plan(
 
 def _finished(result, job):
     if result.ok:
-        progress.record_time(job.output.parent.parent, job.name, job.parameters.get("resolution"), result.elapsed)
-        LOG.info("done     %s  %.1f s%s", result.name, result.elapsed, "  (outputs stored)" if result.stored else "")
+        peak, cpu = result.kernel_usage
+        progress.record_time(job.output.parent.parent, job.name, job.parameters.get("resolution"), result.elapsed,
+                             peak_rss=peak, cpu_seconds=cpu)
+        usage = f"  (kernel: peak {peak / 2**30:.2f} GiB resident, {cpu:.0f} s CPU)" if peak is not None else ""
+        LOG.info("done     %s  %.1f s%s%s", result.name, result.elapsed, usage,
+                 "  (outputs stored)" if result.stored else "")
     else:
         LOG.error(
             "FAILED   %s  %.1f s  %s  (executed copy: %s)",
