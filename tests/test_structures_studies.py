@@ -74,3 +74,33 @@ def test_section_split_study_opposed_motion_equals_the_direct_pressure():
     np.testing.assert_allclose(c.sel(distribution="opposed"), c.sel(distribution="one_pontoon"), atol=1e-6 * peak)
     np.testing.assert_allclose(c.sel(distribution="opposed"), c.sel(distribution="direct"), atol=1e-2 * peak)
     assert float(abs(c.sel(distribution="even") - c.sel(distribution="direct")).max()) > 0.1 * peak
+
+
+def test_long_term_study_reduces_to_one_sea_state_in_closed_form():
+    # one cell of probability 1 and one heading: the level of the return period is sigma sqrt(2 ln N), N the
+    # response cycles T_R / T_z (Rayleigh maxima), with sigma and T_z of the response spectrum computed here
+    # independently by seaload.spectra (the driver goes through seaload.statistics)
+    import xarray as xr
+    from seaload import spectra, statistics as st
+    from seaload.structures.studies import long_term_study
+
+    omega = np.linspace(0.2, 2.5, 80)
+    beta = np.array([np.pi])
+    h = 1e6 * np.exp(-((omega - 0.8) / 0.3) ** 2) * (1 + 0.3j)          # a load transfer function, N/m
+    loads = ["Fy", "Mx"]
+    il = xr.DataArray(np.stack([h, 40 * h], axis=-1)[None, :, None, :], dims=("method", "omega", "wave_direction", "load"),
+                      coords={"method": ["strip_exact"], "omega": omega, "wave_direction": beta, "load": loads},
+                      attrs={"units": "N/m (forces), N m/m (moments)"})
+    ds = xr.Dataset({"internal_load": il})
+    scatter = st.scatter_diagram(np.array([[1.0]]), [6.0], [8.0])
+    lt = long_term_study(ds, methods=("strip_exact",), scatter=scatter, return_periods_years=(20.0,))
+    rs = spectra.response_statistics(omega, il.isel(method=0, wave_direction=0),
+                                     spectra.issc_spectrum(omega, 6.0, tz=8.0))
+    cycles = 20.0 * st.SECONDS_PER_YEAR / rs["tz"].values
+    expected = rs["std"].values * np.sqrt(2 * np.log(cycles))
+    got = lt.long_term_level.sel(model="strip_exact", return_period=20.0).values
+    # the same closed form: only the level search (Brent, xtol 1e-14) and the spectral quadrature differ
+    np.testing.assert_allclose(got, expected, rtol=1e-6)
+    np.testing.assert_allclose(lt.cycles.sel(model="strip_exact", return_period=20.0).values, cycles, rtol=1e-9)
+    # the contour's 90 % fractile of a 3-h maximum is a sea state of the 20-year contour, far steeper than Hs 6 m
+    assert np.all(lt.contour_level.values > got)

@@ -35,6 +35,7 @@ longitudinal axis) / (rho g B^2 L a); F5, F6 / (rho g B L^2 a) (assumed:
 the paper's labels are illegible); significant values with H_s in place of a.
 """
 
+import json
 import logging
 import warnings
 
@@ -49,7 +50,7 @@ from ..sections.split import HULLS, SPLITS, diffraction_split
 from ..spectra import significant_response_curve
 from ..waves import wavenumber
 from . import compare
-from .headings import paper_heading_to_wave_direction
+from .headings import paper_heading_to_wave_direction, wave_direction_to_paper_heading
 from .models import structure as build_structure
 
 LOG = logging.getLogger(__name__)
@@ -57,7 +58,7 @@ LOG = logging.getLogger(__name__)
 __all__ = ["PAPER_C_NAMES", "omega_for_wavelength_ratio", "paper_c_coefficients", "gva4000_study",
            "short_term_study", "section_split_study", "combine_paper_c", "peak_wavelength_ratio", "panel_figure",
            "CURVE_STYLES", "FIGURES", "study_panels", "short_term_panels", "section_panels", "key_numbers",
-           "eq11_ratio", "eq11_inertia_coefficient"]
+           "eq11_ratio", "eq11_inertia_coefficient", "long_term_study", "long_term_figure"]
 
 #: Paper C's names of the centreline loads (C-E6) by load component.
 PAPER_C_NAMES = {"Fx": "F1", "Fy": "F2", "Fz": "F3", "Mx": "F4", "My": "F5", "Mz": "F6"}
@@ -220,6 +221,157 @@ def short_term_study(ds, structure, t1_values, *, hs=1.0, heading_deg=45.0, load
                           units="1", long_name="R_s / (rho g B L H_s), F5, F6: / (rho g B L^2 H_s)")})
     out.attrs.update(heading_deg=float(heading_deg), hs=float(hs), sea="long-crested ISSC")
     return out
+
+
+#: Return periods of the long-term study, years.
+LONG_TERM_RETURN_PERIODS = (20.0, 100.0)
+
+
+def long_term_study(ds, *, methods, scatter=None, model=None, return_periods_years=LONG_TERM_RETURN_PERIODS,
+                    fractile=0.9, n_levels=121):
+    """Long-term design values of the centreline loads of a :func:`gva4000_study` (beyond paper C).
+
+    Two routes to the load met once in a return period, on the same transfer functions
+    (:mod:`seaload.statistics`):
+
+    * **full long-term**: Rayleigh maxima in every cell of the scatter diagram (ISSC spectrum of its Hs, Tz),
+      weighted by its probability and its number of response cycles, headings equally likely among the
+      study's (long-crested seas); the level of per-cycle exceedance 1 / N over the return period;
+    * **environmental contour** (IFORM, DNV-RP-C205 §3.6): the largest ``fractile`` value of the 3-h maximum
+      over the (Hs, Tz) contour of the return period and over the study's headings (the worst heading: the
+      joint model has no direction).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        :func:`gva4000_study` (``internal_load`` on method, omega, wave_direction, load; N/m, N m/m).
+    methods : sequence of str
+        Methods of ``ds`` to evaluate (e.g. ``("strip_exact", "3d")``).
+    scatter : xarray.DataArray, optional
+        Probabilities on (hs, tz); default :func:`seaload.statistics.north_atlantic_scatter`.
+    model : seaload.statistics.HsTzModel, optional
+        Joint model of the contour; default :data:`seaload.statistics.DNV_NORTH_ATLANTIC`.
+    return_periods_years : sequence of float
+    fractile : float, default 0.9
+        Of the 3-h maximum in the contour's sea state.
+    n_levels : int
+        Points of the exceedance curves, from 0 to 1.3 times the longest return period's long-term level.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``exceedance`` (method, load, level_fraction): long-term probability per cycle of exceeding
+        ``level_fraction`` times ``long_term_level`` of the longest return period; ``long_term_level``,
+        ``contour_level`` (method, load, return_period; N, N m), ``contour_over_long_term``, the contour's worst
+        ``worst_hs``, ``worst_tz``, ``worst_heading`` (paper C's beta, deg) and ``cycles``.
+    """
+    from .. import statistics as st
+
+    scatter = st.north_atlantic_scatter() if scatter is None else st.check_scatter(scatter)
+    model = st.DNV_NORTH_ATLANTIC if model is None else model
+    periods = [float(t) for t in return_periods_years]
+    if not periods or min(periods) <= 0:
+        raise ValueError(f"return_periods_years must be positive, got {return_periods_years!r}")
+    fractions = np.linspace(0.0, 1.3, int(n_levels))
+    contours = {t: st.environmental_contour(model, t) for t in periods}
+    parts = []
+    for m in methods:
+        rao = ds.internal_load.sel({"method": m}).dropna("omega", how="all").dropna("wave_direction", how="all")
+        if rao.sizes["omega"] < 3 or rao.sizes["wave_direction"] < 1:
+            raise ValueError(f"method {m!r} has loads at fewer than 3 frequencies")
+        directions = rao.wave_direction.values
+        heads = xr.DataArray(np.full(directions.size, 1.0 / directions.size), dims="heading",
+                             coords={"heading": directions})
+        probability = scatter * heads
+        s = st.sea_state_statistics(rao, scatter["hs"], scatter["tz"], heading_probability=heads)
+        levels = xr.concat([st.return_level(s["sigma"], s["response_period"], probability, t) for t in periods],
+                           dim="return_period")
+        top = levels["level"].isel(return_period=int(np.argmax(periods)))
+        curves = xr.concat([st.long_term_exceedance(s["sigma"].sel(load=load), s["response_period"].sel(load=load),
+                                                    probability, fractions * max(float(top.sel(load=load)), 1e-300))
+                            .assign_coords(level_fraction=("level", fractions)).swap_dims(level="level_fraction")
+                            .drop_vars("level") for load in rao["load"].values], dim="load")
+        worst = []
+        for t in periods:
+            ext = st.contour_extremes(rao, contours[t], fractile=fractile)["extreme"]
+            flat = ext.stack(state=("angle", "wave_direction"))
+            at = flat.fillna(-np.inf).argmax("state")
+            hs_tz = contours[t][["hs", "tz"]].broadcast_like(ext).stack(state=("angle", "wave_direction"))
+            worst.append(xr.Dataset({
+                "contour_level": flat.max("state"),
+                "worst_hs": hs_tz["hs"].isel(state=at), "worst_tz": hs_tz["tz"].isel(state=at),
+                "worst_heading": xr.DataArray(flat["wave_direction"].values[at.values], dims="load",
+                                              coords={"load": rao["load"].values}),
+            }).drop_vars(["state", "angle", "wave_direction"], errors="ignore"))
+        worst = xr.concat(worst, dim="return_period")
+        parts.append(xr.Dataset({"exceedance": curves, "long_term_level": levels["level"], "cycles": levels["cycles"],
+                                 **worst.data_vars}))
+    out = xr.concat(parts, dim="model").assign_coords(model=list(methods), return_period=periods)
+    out["worst_heading"] = xr.apply_ufunc(
+        lambda w: wave_direction_to_paper_heading(w, "C"), out["worst_heading"])
+    out["contour_over_long_term"] = out["contour_level"] / out["long_term_level"]
+    units = ds.internal_load.attrs.get("units", "")
+    attrs = {
+        "exceedance": {"long_name": "Long-term probability of exceeding level_fraction x the longest return period's "
+                                    "level, per response cycle", "units": "1"},
+        "long_term_level": {"long_name": "Long-term load of the return period (full long-term method)",
+                            "units": "N (forces), N m (moments)"},
+        "contour_level": {"long_name": f"{fractile:g} fractile of the 3-h maximum, worst sea state of the IFORM "
+                                       "contour and worst heading", "units": "N (forces), N m (moments)"},
+        "contour_over_long_term": {"long_name": "Contour level / long-term level", "units": "1"},
+        "cycles": {"long_name": "Response cycles in the return period", "units": "1"},
+        "worst_hs": {"long_name": "Hs of the contour's worst sea state", "units": "m"},
+        "worst_tz": {"long_name": "Tz of the contour's worst sea state", "units": "s"},
+        "worst_heading": {"long_name": "Paper C heading beta of the contour's worst sea state", "units": "deg"},
+        "level_fraction": {"long_name": "Load / long-term load of the longest return period", "units": "1"},
+        "return_period": {"long_name": "Return period", "units": "year"},
+        "model": {"long_name": "Method", "units": "1"},
+    }
+    for name, a in attrs.items():
+        out[name].attrs = a
+    out.attrs["load_units_of_the_transfer_functions"] = units
+    return finalize_dataset(out, method="long-term (scatter diagram, Rayleigh maxima) and IFORM contour", parameters={
+        "methods": list(methods), "scatter": scatter.attrs.get("source", "given"), "model": model.params(),
+        "return_periods_years": periods, "fractile": float(fractile), "n_levels": int(n_levels),
+        "study": json.loads(ds.attrs["parameters"]) if "parameters" in ds.attrs else None})
+
+
+def long_term_figure(lt, *, loads=("Fy", "Fz", "Mx", "Mz")):
+    """Long-term exceedance curves of :func:`long_term_study`, one panel per load, one line per method.
+
+    Each panel: log10 of the probability of exceedance per cycle against the load (MN or MN m), the
+    long-term levels of the return periods (open circles on the curves) and the contour levels (filled
+    squares, at the same exceedance: to the right of a circle, the contour is conservative).
+    """
+    from .. import plotting
+
+    loads = [n for n in loads if n in lt["load"].values]
+    fig, axes = plotting.figure(1, len(loads), width=3.1 * len(loads), height=3.2, squeeze=False)
+    axes = axes.ravel()
+    for ax, load in zip(axes, loads):
+        scale = 1e6
+        unit = "MN m" if load.startswith("M") else "MN"
+        for m in lt["model"].values:
+            style = {k: v for k, v in CURVE_STYLES.get(str(m), {}).items() if k not in ("label", "linestyle", "marker")}
+            label = CURVE_STYLES.get(str(m), {}).get("label", str(m))
+            sel = lt.sel(model=m, load=load)
+            top = float(sel["long_term_level"].max())
+            x = sel["level_fraction"].values * top / scale
+            q = sel["exceedance"].values
+            ok = q > 0
+            ax.plot(x[ok], np.log10(q[ok]), label=label, linestyle="-" if m != "3d" else "--", **style)
+            for t in sel["return_period"].values:
+                q_t = float(sel["cycles"].sel(return_period=t)) ** -1
+                ax.plot(float(sel["long_term_level"].sel(return_period=t)) / scale, np.log10(q_t), "o", mfc="none",
+                        label="long-term level (20, 100 years)", **{k: v for k, v in style.items() if k == "color"})
+                ax.plot(float(sel["contour_level"].sel(return_period=t)) / scale, np.log10(q_t), "s",
+                        label="IFORM contour, 90 % of the 3-h maximum", **{k: v for k, v in style.items() if k == "color"})
+        ax.set_title(f"{PAPER_C_NAMES[load]} ({load}), North Atlantic", fontsize=9)
+        ax.set_xlabel(f"{PAPER_C_NAMES[load]} [{unit}]")
+        ax.set_ylabel("log10 P(exceedance) per cycle")
+        ax.set_ylim(bottom=-10, top=0)
+    plotting.shared_legend(fig, axes)
+    return fig, axes
 
 
 def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.inf):
