@@ -24,13 +24,19 @@ Structures of the papers
     structure (:mod:`seaload.structures`: MSV, Simon Stevin, SWATH, GVA 4000).
 Frequency grids
     resolve_peaks, peak_resolution (:mod:`seaload.grids`: refine a study's grid until every peak is resolved).
+Long-term statistics (beyond paper C)
+    scatter_diagram, north_atlantic_scatter, sea_state_statistics, long_term_exceedance, level_at_exceedance,
+    return_level, environmental_contour, contour_extremes (:mod:`seaload.statistics`).
+The papers' stated numbers
+    :mod:`seaload.papers_numbers` (``STATED``, ``compare_stated``: paper / ours / difference tables).
 Datasets
     finalize_dataset, save_dataset, load_dataset (:mod:`seaload.io`).
 Constants
     DEFAULTS, RIGID_BODY_DOFS.
 
 Subpackages are organised by physics concept: ``waves``, ``spectra``, ``sections``, ``strip``, ``bem3d``,
-``morison``, ``motions``, ``loads``, ``drift``, ``grids``, ``sweep``, ``io``, ``workbook`` (the notebook runner).
+``morison``, ``motions``, ``loads``, ``drift``, ``grids``, ``statistics``, ``sweep``, ``progress`` (the progress
+bars of long loops), ``io``, ``workbook`` (the notebook runner).
 """
 
 import os
@@ -72,8 +78,9 @@ _API = {
                     "statistics"),
 }
 
-_SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "paths", "plotting",
-                "sections", "shallow", "spectra", "statistics", "strip", "structures", "sweep", "waves", "workbook")
+_SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "papers_numbers",
+                "paths", "plotting", "progress", "sections", "shallow", "spectra", "statistics", "strip", "structures",
+                "sweep", "waves", "workbook")
 
 __all__ = sorted(_API)
 
