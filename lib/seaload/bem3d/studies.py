@@ -51,7 +51,7 @@ __all__ = [
     "PAPER_D",
     "Barge",
     "paper_d_barge",
-    "barge_mass_distribution",
+    "barge_mass_distribution", "stated_mass_numbers",
     "barge_stiffness",
     "barge_body",
     "omega_from_ka",
@@ -221,6 +221,19 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
     if f < 1:
         elements.append(SegmentMass(-half, half, (1 - f) * mass, **section))
     return MassDistribution(elements, mass_model=barge.mass_model(rho))
+
+
+
+def stated_mass_numbers(barge, figure):
+    """Ours for paper D's stated KG and radii of gyration of ``figure`` (keys of :mod:`seaload.papers_numbers`).
+
+    Those of the mass distribution the loads and motions use (:func:`barge_mass_distribution`): G above the
+    keel (m) and the radii of gyration about G (m), keyed ``"<figure> KG"``, ``"<figure> i_x"`` ... ``i_z``.
+    """
+    md = barge_mass_distribution(barge)
+    _, g_point, _ = md.total()
+    return {f"{figure} KG": float(g_point[2]) + barge.draft,
+            **dict(zip((f"{figure} i_x", f"{figure} i_y", f"{figure} i_z"), md.radii_of_gyration()))}
 
 
 def barge_stiffness(barge, rho=PAPER_D["rho"], g=PAPER_D["g"]):
