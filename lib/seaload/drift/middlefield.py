@@ -33,10 +33,15 @@ Velocities at the control points: from the source distribution (indirect
 solutions) with Capytaine's Green function matrices, or (direct solutions,
 which have no sources) from Green's representation over the hull,
 Phi_s(x) = ∬ (G dPhi_s/dn - Phi_s dG/dn) dS (Capytaine's G, normals out of
-the body), differentiated by central differences of step
-:data:`FD_STEP` times R (the representation is smooth there: the
-truncation error is about (FD_STEP k R)^2 / 6; much smaller steps pick up
-the piecewise interpolation of the tabulated Green function).
+the body), evaluated on the cylinder and on two cylinders of radius
+R -/+ h: d/dr by the central difference (:func:`radial_step`: h k <= 0.02,
+truncation error below 1e-4; much smaller steps pick up the piecewise
+interpolation of the tabulated Green function), d/dtheta spectrally on the equispaced periodic nodes, d/dz by the
+Gauss-Legendre differentiation of each vertical segment
+(:func:`vertical_differentiation`).  Three evaluations of the representation
+instead of the six of a Cartesian stencil: half the cost, the same distance
+from the far field (paper D barge, 4.5 m panels, d = 10, 30, 200 m, 64
+directions: middle - far within 0.16 % of the largest force either way).
 
 Quadrature: the periodic trapezoidal rule in theta (``n_theta`` points) and
 composite Gauss-Legendre in z on segments that double in length downwards
@@ -52,14 +57,27 @@ from ..waves import airy_waves_potential, airy_waves_velocity
 from .farfield import check_solution, drift_dataset, horizontal_radius, problem_weights, rigid_motion
 from .hull import hull_mesh
 
-__all__ = ["middle_field_drift", "control_cylinder_quadrature", "FD_STEP", "DEEP_TRUNCATION"]
+__all__ = ["middle_field_drift", "control_cylinder_quadrature", "vertical_differentiation", "radial_step",
+           "FD_STEP", "DEEP_TRUNCATION"]
 
-#: Central-difference step of Green's representation, as a fraction of the control radius.
-FD_STEP = 1e-3
+#: Radial central-difference step of Green's representation, as a fraction of the length scale
+#: min(1/k, R - r_body) of the field on the control cylinder (see :func:`radial_step`).
+FD_STEP = 0.02
 #: Deep water: the control cylinder stops where exp(2 k z) = exp(-DEEP_TRUNCATION).
 DEEP_TRUNCATION = 20.0
 #: Gauss-Legendre points per vertical segment.
 N_GAUSS = 8
+
+
+def _vertical_edges(draft, wavenumber, water_depth):
+    """Segment ends (depths below z = 0, m) of the vertical quadrature: T/2, T, then doubling to the bottom."""
+    bottom = water_depth if np.isfinite(water_depth) else max(DEEP_TRUNCATION / (2 * wavenumber), 4 * draft)
+    edges = [0.0, 0.5 * draft, draft]
+    while edges[-1] < bottom:
+        edges.append(min(2 * edges[-1], bottom))
+    edges = np.array(edges[: np.searchsorted(edges, bottom) + 1])
+    edges[-1] = bottom
+    return edges
 
 
 def control_cylinder_quadrature(radius, draft, wavenumber, water_depth=np.inf, *, n_theta=None,
@@ -91,18 +109,41 @@ def control_cylinder_quadrature(radius, draft, wavenumber, water_depth=np.inf, *
         raise ValueError("radius, draft and wavenumber must be > 0")
     nt = n_theta if n_theta is not None else max(128, int(np.ceil((4 * wavenumber * radius + 64) / 8) * 8))
     theta = 2 * np.pi * np.arange(nt) / nt
-    bottom = water_depth if np.isfinite(water_depth) else max(DEEP_TRUNCATION / (2 * wavenumber), 4 * draft)
-    edges = [0.0, 0.5 * draft, draft]
-    while edges[-1] < bottom:
-        edges.append(min(2 * edges[-1], bottom))
-    edges = np.array(edges[: np.searchsorted(edges, bottom) + 1])
-    edges[-1] = bottom
+    edges = _vertical_edges(draft, wavenumber, water_depth)
     x, w = leggauss(n_gauss)
     z, wz = [], []
     for top, bot in zip(edges[:-1], edges[1:]):
         z.append(-(top + (bot - top) * (x + 1) / 2))
         wz.append(w * (bot - top) / 2)
     return theta, np.concatenate(z), np.concatenate(wz)
+
+
+def vertical_differentiation(draft, wavenumber, water_depth=np.inf, *, n_gauss=N_GAUSS):
+    """d/dz at the vertical nodes of :func:`control_cylinder_quadrature`, m^-1.
+
+    Differentiation of the Lagrange interpolant through the ``n_gauss``
+    Gauss-Legendre nodes of each segment (barycentric formula, Berrut &
+    Trefethen 2004, SIAM Rev. 46, eq. 9.4): block diagonal, one block per
+    segment, exact for polynomials of degree < ``n_gauss`` in z.
+
+    Returns
+    -------
+    ndarray (n_z, n_z)
+    """
+    x, _ = leggauss(n_gauss)
+    diff = x[:, None] - x[None, :]
+    np.fill_diagonal(diff, 1.0)
+    bary = 1.0 / np.prod(diff, axis=1)
+    block = (bary[None, :] / bary[:, None]) / diff
+    np.fill_diagonal(block, 0.0)
+    np.fill_diagonal(block, -block.sum(axis=1))
+    edges = _vertical_edges(draft, wavenumber, water_depth)
+    n = n_gauss * (len(edges) - 1)
+    out = np.zeros((n, n))
+    for i, (top, bot) in enumerate(zip(edges[:-1], edges[1:])):
+        sl = slice(i * n_gauss, (i + 1) * n_gauss)
+        out[sl, sl] = block * (-2.0 / (bot - top))                      # z = -(top + (bot - top)(x + 1) / 2)
+    return out
 
 
 def _green_matrices(solver, points, mesh, result):
@@ -112,10 +153,40 @@ def _green_matrices(solver, points, mesh, result):
                                           diagonal_term_in_double_layer=False, **gf)
 
 
-def _field_values(solution, iw, problems, points, surface_points, step):
-    """Disturbance velocity at ``points`` and potential at ``surface_points`` for every problem (leading axis)."""
+def radial_step(wavenumber, radius, body_radius):
+    """Central-difference step of d/dr on the control cylinder, m.
+
+    ``FD_STEP`` times the shortest length over which the disturbance varies
+    there: 1/k (waves) or the gap R - r_body to the hull (the evanescent and
+    near-field content).  Measured (free barge of tests/test_drift_routes.py,
+    k R = 3.7, against the far field): a step of 1e-3 R (h k = 0.004) puts
+    the yaw 3.7e-3 of |F| off, the interpolation noise of the tabulated
+    Green function amplified by 1/h (one node's d/dtheta 25 % off); h k from
+    0.01 to 0.07 gives 0.2-0.8e-3, truncation (h k)^2 / 6 setting in above.
+    """
+    return FD_STEP * min(1.0 / wavenumber, radius - body_radius)
+
+
+def _field_values(solution, problems, radius, axis, theta, z, dz, surface_points, step):
+    """Disturbance velocity on the control cylinder and potential at ``surface_points`` for every problem.
+
+    The nodes are ``theta``-major: node (i, j) is at angle theta[i], depth z[j].
+
+    Returns
+    -------
+    vel : ndarray (n_problems, n_theta * n_z, 3)
+        Cartesian velocity, m/s per unit amplitude.
+    phi0 : ndarray (n_problems, n_surface)
+    """
     body, solver = solution.body, solution.solver
     first = problems[0]
+    ct, st = np.cos(theta), np.sin(theta)
+
+    def nodes(r):
+        return np.column_stack([np.repeat(axis[0] + r * ct, len(z)), np.repeat(axis[1] + r * st, len(z)),
+                                np.tile(z, len(theta))])
+
+    points = nodes(radius)
     if first.sources is not None:
         sig = np.array([r.sources for r in problems]).T
         mesh = body.mesh_including_lid
@@ -124,6 +195,10 @@ def _field_values(solution, iw, problems, points, surface_points, step):
         vel = np.stack([grad[i] @ sig for i in range(3)], axis=-1)           # (n_points, n_p, 3)
         phi0 = solver.engine.build_S_matrix(surface_points, mesh, **gf) @ sig
         return np.moveaxis(vel, 1, 0), phi0.T
+    # direct solution: Green's representation of the potential (no sources), differentiated as
+    # d/dr by central differences (step: radial_step), d/dtheta spectrally (the nodes are periodic and
+    # equispaced in theta) and d/dz by the Gauss-Legendre differentiation of each vertical segment:
+    # three evaluations of the representation instead of the six of a Cartesian stencil
     hull = hull_mesh(body)
     hm = body.hull_mask
     phi = np.array([r.potential[hm] for r in problems]).T
@@ -133,9 +208,19 @@ def _field_values(solution, iw, problems, points, surface_points, step):
         s, d = _green_matrices(solver, x, hull, first)
         return s @ dphi - d @ phi
 
-    vel = np.stack([(represent(points + step * e) - represent(points - step * e)) / (2 * step)
-                    for e in np.eye(3)], axis=-1)
-    return np.moveaxis(vel, 1, 0), represent(surface_points).T
+    centre = represent(np.vstack([points, surface_points]))
+    on_c, phi0 = centre[: len(points)], centre[len(points):]
+    v_r = (represent(nodes(radius + step)) - represent(nodes(radius - step))) / (2 * step)
+    grid = on_c.reshape(len(theta), len(z), -1)
+    m = np.fft.fftfreq(len(theta), 1.0 / len(theta))
+    if len(theta) % 2 == 0:
+        m[len(theta) // 2] = 0.0                                          # Nyquist mode: no derivative
+    d_theta = np.fft.ifft(1j * m[:, None, None] * np.fft.fft(grid, axis=0), axis=0)
+    v_t = (d_theta / radius).reshape(on_c.shape)
+    v_z = np.einsum("ij,tjp->tip", dz, grid).reshape(on_c.shape)
+    er = np.column_stack([np.repeat(ct, len(z)), np.repeat(st, len(z))])
+    vel = np.stack([v_r * er[:, :1] - v_t * er[:, 1:], v_r * er[:, 1:] + v_t * er[:, :1], v_z], axis=-1)
+    return np.moveaxis(vel, 1, 0), phi0.T
 
 
 def middle_field_drift(solution, rao=None, *, radius=None, center=None, n_theta=None, moment_point=None):
@@ -191,8 +276,9 @@ def middle_field_drift(solution, rao=None, *, radius=None, center=None, n_theta=
         rads = solution.radiation[iw]
         rad_dofs = [d for d in dofs if d in rads]
         problems = list(solution.diffraction[iw]) + [rads[d] for d in rad_dofs]
-        step = FD_STEP * big_r
-        vel_s, phi0_s = _field_values(solution, iw, problems, pts, surf, step)
+        dz = vertical_differentiation(draft, k, solution.water_depth)
+        vel_s, phi0_s = _field_values(solution, problems, big_r, axis, theta, z, dz, surf,
+                                      radial_step(k, big_r, r_body))
         dtheta = 2 * np.pi / len(theta)
         w_side = (big_r * dtheta * np.tile(wz, len(theta)))           # dS at each node
         er = np.column_stack([np.repeat(ct, len(z)), np.repeat(st, len(z))])
