@@ -237,9 +237,10 @@ def test_free_barge_middle_field_equals_far_field_with_yaw():
     """Free barge (six dofs), 45 deg, omega = 4 rad/s (0.9 rad/s full scale), 384 panels, direct method.
 
     Measured: far field (F_x, F_y, M_z) = (4306 N/m^2, 7480 N/m^2, -1405 N m/m^2); the control-cylinder
-    flux at R = 2.25 m (1.25 R_body) with 64 directions differs by 4.3e-4, 6.6e-4 and 9.1e-4 of |F| (yaw
-    over |F| x 1 m); at R = 3 and 4 m by <= 1.8e-3 (quadrature and the central differences of Green's
-    representation).
+    flux at R = 2.25 m (1.25 R_body) with 64 directions differs by 3.2e-4, 4.9e-4 and 6.3e-4 of |F| (yaw
+    over |F| x 1 m; 128 directions: 6.6e-4, 6.8e-4, 0.3e-4); at R = 3 and 4 m by <= 1.8e-3 (quadrature and the
+    differentiation of Green's representation). A radial step of 1e-3 R instead of h k = 0.02 put the yaw 3.7e-3
+    off: this test caught it.
     """
     from tests.test_drift import barge_mass
     m, c = barge_mass()
