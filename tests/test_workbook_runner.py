@@ -454,3 +454,27 @@ def test_kernel_usage_reads_the_peak_memory_of_the_kernels_children():
         child.kill()
         child.wait()
     assert progress.kernel_usage(parent_pid=child.pid) == (None, None)   # no kernel below that process
+
+
+def test_auto_jobs_one_per_core_within_memory():
+    """"auto": one notebook per core, no more than the memory holds at NOTEBOOK_MEMORY_GIB each, at least one."""
+    from seaload.workbook.runner import NOTEBOOK_MEMORY_GIB, auto_jobs
+
+    assert auto_jobs(cpus=2, memory_gib=24.0) == 2
+    assert auto_jobs(cpus=8, memory_gib=3 * NOTEBOOK_MEMORY_GIB + 0.5) == 3
+    assert auto_jobs(cpus=2, memory_gib=1.0) == 1
+    assert auto_jobs() >= 1                                   # this machine, whatever it is
+
+
+def test_parallel_runs_start_the_longest_notebook_first():
+    """Longest-processing-time order from the last run's times; notebooks never run before go last, by name."""
+    from seaload.workbook.runner import Job, _longest_first
+
+    jobs = [Job(n, Path(n), Path(n), estimate=t) for n, t in (("A", 40.0), ("B", None), ("C", 2400.0), ("D", 300.0), ("0", None))]
+    assert [j.name for j in _longest_first(jobs)] == ["C", "D", "A", "0", "B"]
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "two"])
+def test_bad_jobs_value_exits_2(nbdir, tmp_path, capsys, value):
+    code, _, err = _main(capsys, "run", "A", "--jobs", value, "--notebooks-dir", nbdir, "--build-dir", tmp_path)
+    assert code == 2 and "jobs must be an integer >= 1 or 'auto'" in err

@@ -50,7 +50,9 @@ def build_parser():
     )
     run.add_argument("names", nargs="*", metavar="NAMES", help="notebook names or unique prefixes (e.g. 00 D_rect)")
     run.add_argument("--resolution", choices=RESOLUTIONS, default="paper", help="resolution parameter (default: paper)")
-    run.add_argument("--jobs", "-j", type=int, default=1, metavar="N", help="notebooks run in parallel (default: 1)")
+    run.add_argument("--jobs", "-j", type=_jobs, default="auto", metavar="N",
+                     help="notebooks run in parallel, longest first (default: auto = one per core, as many as the "
+                          "available memory holds at 4 GiB each)")
     run.add_argument(
         "-p",
         "--parameter",
@@ -123,6 +125,16 @@ def _parameters(pairs):
             raise WorkbookUsageError(f"parameter {name!r} given twice")
         parameters[name] = value
     return parameters
+
+
+def _jobs(text):
+    """--jobs value: an integer or "auto" (checked by check_jobs)."""
+    if text == "auto":
+        return text
+    try:
+        return int(text)
+    except ValueError:
+        return text
 
 
 def _run(args):

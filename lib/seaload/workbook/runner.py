@@ -35,7 +35,12 @@ from .kernel import KERNEL_NAME, OUTPUT_DIR_ENV, kernel_env, kernel_manager_clas
 
 LOG = logging.getLogger(__name__)
 
-__all__ = ["CellFailure", "NotebookResult", "Job", "plan", "execute", "run_jobs", "run"]
+__all__ = ["CellFailure", "NotebookResult", "Job", "plan", "execute", "run_jobs", "run", "auto_jobs",
+           "NOTEBOOK_MEMORY_GIB"]
+
+#: Memory one notebook's kernel may take at paper resolution, GiB (issue 18's bound; measured peaks are
+#: 0.2-0.6 GiB): ``jobs="auto"`` runs no more notebooks at once than the available memory holds at this size.
+NOTEBOOK_MEMORY_GIB = 4.0
 
 
 @dataclass(frozen=True)
@@ -383,10 +388,16 @@ def _run_serial(jobs):
     return results
 
 
+def _longest_first(jobs):
+    """``jobs`` ordered by their last run's time, longest first (unknown times after, in name order): the
+    longest notebook starts at once instead of last on a worker (LPT scheduling)."""
+    return sorted(jobs, key=lambda job: (job.estimate is None, -(job.estimate or 0.0), job.name))
+
+
 def _run_parallel(jobs, n):
     """Run ``jobs`` in ``n`` worker processes, at most ``n`` submitted at once (so a
-    submitted job is a started job and its "start" line is true)."""
-    pending = list(jobs)
+    submitted job is a started job and its "start" line is true), longest first."""
+    pending = _longest_first(jobs)
     results = {}
     with ProcessPoolExecutor(max_workers=n, mp_context=get_context("spawn")) as pool:
         running = {}
@@ -418,7 +429,7 @@ def _result_of(future, job):
 def run(
     names=None,
     resolution="paper",
-    jobs=1,
+    jobs="auto",
     parameters=None,
     store_outputs=False,
     notebooks_dir=None,
@@ -437,8 +448,9 @@ def run(
         ``figures/``; every other run writes them under
         ``<build>/<resolution>-output`` (unless ``SEALOAD_OUTPUT_DIR`` is set),
         and the log says where.
-    jobs : int, optional
-        Number of notebooks executed at the same time (worker processes).
+    jobs : int or "auto", optional
+        Number of notebooks executed at the same time (worker processes);
+        ``"auto"`` (default): :func:`auto_jobs`.
     parameters : dict, optional
         Other parameters injected into every selected notebook; each must be
         defined in the notebook's ``parameters`` cell.
@@ -471,20 +483,62 @@ def run(
 
 
 def check_jobs(jobs):
-    """Raise :class:`WorkbookUsageError` unless ``jobs`` is an integer >= 1."""
+    """Raise :class:`WorkbookUsageError` unless ``jobs`` is an integer >= 1 or ``"auto"``."""
+    if jobs == "auto":
+        return
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise WorkbookUsageError(f"jobs must be an integer >= 1, got {jobs!r}")
+        raise WorkbookUsageError(f"jobs must be an integer >= 1 or 'auto', got {jobs!r}")
 
 
-def run_jobs(todo, jobs=1):
+def _available_memory_gib():
+    """MemAvailable of /proc/meminfo, GiB; None where it cannot be read."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) / 2**20
+    except (OSError, ValueError, IndexError):
+        return None
+    return None
+
+
+def auto_jobs(cpus=None, memory_gib=None):
+    """Notebooks to run at once: one per core, as many as the available memory holds at
+    :data:`NOTEBOOK_MEMORY_GIB` each, at least 1.
+
+    Parameters
+    ----------
+    cpus : int, optional
+        Cores usable by this process (default: its CPU affinity, else ``os.cpu_count()``).
+    memory_gib : float, optional
+        Available memory, GiB (default: ``MemAvailable`` of ``/proc/meminfo``; unknown: 1 job).
+
+    Returns
+    -------
+    int
+    """
+    if cpus is None:
+        try:
+            cpus = len(os.sched_getaffinity(0))
+        except (AttributeError, OSError):
+            cpus = os.cpu_count() or 1
+    if memory_gib is None:
+        memory_gib = _available_memory_gib()
+        if memory_gib is None:
+            return 1
+    return max(1, min(int(cpus), int(memory_gib // NOTEBOOK_MEMORY_GIB)))
+
+
+def run_jobs(todo, jobs="auto"):
     """Execute planned jobs, up to ``jobs`` at a time.
 
     Parameters
     ----------
     todo : list of Job
         From :func:`plan`.
-    jobs : int, optional
-        Number of worker processes; 1 runs in this process.
+    jobs : int or "auto", optional
+        Number of worker processes (``"auto"``: :func:`auto_jobs`); 1 runs in
+        this process.
 
     Returns
     -------
@@ -497,6 +551,8 @@ def run_jobs(todo, jobs=1):
         After every job ran, if any failed.
     """
     check_jobs(jobs)
+    if jobs == "auto":
+        jobs = auto_jobs()
     if todo:
         LOG.info("outputs  data/ and figures/ under %s", todo[0].env.get(OUTPUT_DIR_ENV) or os.environ.get(OUTPUT_DIR_ENV))
     n = min(jobs, len(todo))
