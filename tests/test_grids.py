@@ -294,3 +294,35 @@ def test_any_abscissa_dimension():
     assert abs(float(abs(ds.rao).max()) * 2 * 0.01 * np.sqrt(1 - 0.01**2) - 1) < 0.01
     with pytest.raises(ValueError, match="no dimension 'omega'"):
         peak_resolution(ds)
+
+
+def test_round_off_noise_on_a_flat_curve_costs_no_points():
+    """A flat curve with round-off noise (1e-7) gets new maxima wherever samples are added for another curve's
+    resonance (one grid for all curves). Their height is measured against the previous round's interpolant,
+    not taken as an unknown change, so they cost nothing: the run needs the points of the resonance alone.
+    (Before: each new noise maximum counted as an infinite change and was bisected in turn, 34 points against
+    24 here; on paper B's 1300 curves the run stopped at max_points.)"""
+    def noise(w):  # deterministic pseudo-random in [-0.5, 0.5)
+        return np.modf(np.abs(np.sin(w * 12345.678)) * 43758.5453)[0] - 0.5
+
+    def solve(w):
+        return xr.Dataset({"rao": ("omega", oscillator(w, 1.2345, 0.01)), "flat": ("omega", 1.0 + 1e-7 * noise(w))},
+                          coords={"omega": w})
+
+    alone = record(resolve_peaks(Recorder(lambda w: oscillator(w, 1.2345, 0.01)), COARSE))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PeakResolutionWarning)
+        r = record(resolve_peaks(solve, COARSE))
+    assert r["converged"] and r["n_peaks"] > 2    # noise maxima were there to be judged
+    assert r["final_points"] <= alone["final_points"] + 1
+
+
+def test_a_resonance_found_between_rounds_counts_as_a_change():
+    """A maximum that appears where the previous round's curve had none, on a narrow resonance the coarse grid
+    stepped over, differs from the previous interpolant by its own height: refined, not accepted."""
+    def curve(w):
+        return 0.2 + lorentzian(w, 1.01, 0.004)
+
+    ds = resolve_peaks(Recorder(curve), np.linspace(0.2, 2.0, 19), extra=[1.005])
+    height = float(abs(ds.rao).max())
+    assert abs(height / 1.2 - 1) < 0.01 and record(ds)["converged"]

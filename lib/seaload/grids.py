@@ -264,8 +264,23 @@ def peak_resolution(data, *, dim="omega", curves=None, zero_tol=1e-6):
 
 
 def _peak_table(curve_set):
-    """{label: [(x_peak, height)]} of the interior maxima of each curve."""
-    return {label: [(x[i], y[i]) for i in interior_maxima(y, floor)] for label, x, y, floor in curve_set}
+    """{label: (x, y, [(x_peak, height)])}: each curve's samples and interior maxima."""
+    return {label: (x, y, [(x[i], y[i]) for i in interior_maxima(y, floor)]) for label, x, y, floor in curve_set}
+
+
+def _height_change(before, x, y, i):
+    """Relative change of the height of peak ``i`` since the previous round ``before`` = (x, y, peaks).
+
+    Against the previous round's maximum inside the bracket (x[i-1], x[i+1]) if it had one there; else
+    (a maximum that appeared with the new samples) against the previous curve's linear interpolant at
+    x[i]: a sample added on a smooth stretch (a ripple of round-off size) then changes nothing, while a
+    resonance the coarse grid stepped over differs from the interpolant by its own height.
+    """
+    xp, yp, peaks = before
+    near = [(abs(xk - x[i]), h) for xk, h in peaks if x[i - 1] <= xk <= x[i + 1]]
+    if near:
+        return abs(y[i] - min(near)[1]) / y[i]
+    return abs(y[i] - np.interp(x[i], xp, yp)) / y[i]
 
 
 def _assess(curve_set, previous, rtol, neighbour_ratio, min_peak=0.0):
@@ -275,12 +290,8 @@ def _assess(curve_set, previous, rtol, neighbour_ratio, min_peak=0.0):
         before = previous.get(label) if previous is not None else None
         for i in interior_maxima(y, max(floor, min_peak * np.max(y))):
             ratio = float(min(y[i - 1], y[i + 1]) / y[i])
-            if before is None:
-                measured = 0.0  # first round: nothing to compare with; the parabola decides
-            else:
-                # the same peak one round earlier: a maximum of this curve inside the current bracket
-                near = [(abs(xp - x[i]), h) for xp, h in before if x[i - 1] <= xp <= x[i + 1]]
-                measured = abs(y[i] - min(near)[1]) / y[i] if near else np.inf
+            # first round: nothing to compare with; the parabola decides
+            measured = 0.0 if before is None else _height_change(before, x, y, i)
             # both: two samples either side of the true peak can agree to 1e-4 while 3 % below it (seen on a
             # damped oscillator), which the parabola through the three samples shows
             estimate = _parabola_correction(x, y, i)
