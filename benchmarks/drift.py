@@ -21,7 +21,7 @@ import numpy as np
 import capytaine as cpt
 
 import seaload.drift as dr
-from seaload.bem3d._mesh import open_box_mesh
+from seaload.bem3d.meshes import open_box_mesh
 from seaload.motions import MassModel, hydrostatic_stiffness, inertia_matrix
 
 RHO, G = 1000.0, 9.81

@@ -36,7 +36,7 @@ def candidates():
     """{label: (builder, omega grid, headings)} of every full-3D body the notebook solves at paper resolution."""
     import numpy as np
     from seaload.bem3d import clustered_box_barge
-    from seaload.shallow import studies as sd
+    from seaload.papers.a import shallow as sd
 
     head, beam = sd.wave_direction_from_paper_a([180.0, 90.0])
     headings = {"F1": [head], "F2": [beam], "F3": [head], "F4": list(sd.wave_direction_from_paper_a([90.0, 120.0, 180.0]))}

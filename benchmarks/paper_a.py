@@ -1,6 +1,6 @@
 """Cost versus error of paper A's shallow-draft theories (Wu & Price 1986) against full 3D Capytaine, every A case.
 
-For each case of paper A Figs. 1-4 (``seaload.shallow.studies.paper_a_case``:
+For each case of paper A Figs. 1-4 (``seaload.papers.a.shallow.paper_a_case``:
 the hulls, mass models and assumed values of the A notebook) and each method
 at several resolutions: unknowns, wall and CPU time per frequency (all the
 radiation and diffraction problems of the case's headings), and the error of
@@ -43,7 +43,7 @@ from threadpoolctl import threadpool_limits
 from seaload.bem3d import converge, solve_body
 from seaload.motions import inertia_matrix, rao
 from seaload.shallow import shallow_draft_3d, shallow_draft_rao, shallow_draft_strip
-from seaload.shallow import studies as sd
+from seaload.papers.a import shallow as sd
 from _timing import timed  # noqa: E402  (benchmarks/ is on sys.path when a script runs)
 
 HEAD, BEAM = sd.wave_direction_from_paper_a([180.0, 90.0])

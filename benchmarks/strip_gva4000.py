@@ -49,11 +49,11 @@ def main(argv=None):
 
     import capytaine as cpt
 
-    from seaload.structures import compare, paper_heading_to_wave_direction, structure
-    from seaload.structures.studies import omega_for_wavelength_ratio
+    from seaload.structures import compare, heading_to_wave_direction, structure
+    from seaload.papers.c.gva4000 import omega_for_wavelength_ratio
 
     cpt.set_logging("ERROR")  # (it reconfigures logging: the table is printed)
-    beta = paper_heading_to_wave_direction(HEADINGS, "C")
+    beta = heading_to_wave_direction(HEADINGS, "C")
     options = {"strip": {"n_stations": 20}, "morison": {"wave_height": WAVE_HEIGHT},
                "3d": {"panel_size": args.panel_size}}
     rows = []

@@ -17,7 +17,7 @@ from seaload.bem3d.engine import ReflectionBlocks
 from seaload.bem3d.solve import DEFAULT_METHOD, MATRICES_HELD, make_green_function, make_solver, matrix_memory
 from seaload.drift.hull import plain_body
 from seaload.motions import inertia_matrix, rao
-from seaload.shallow import studies as sd
+from seaload.papers.a import shallow as sd
 
 #: relative agreement of symmetric and plain meshes (see the module docstring)
 ROUND_OFF = 1e-8

@@ -254,7 +254,7 @@ def test_warns_when_panels_exceed_the_gap_under_the_keel():
 
 def test_drift_solves_in_long_waves():
     """seaload.drift uses the same Green function down to k d = 0.01: the drift force vanishes in long waves."""
-    from seaload.bem3d import studies
+    from seaload.papers.d import barge as studies
     barge = studies.paper_d_barge("F7")
     omega = [omega_at(0.02), omega_at(1.5)]
     ds = studies.barge_drift(barge, omega, [np.pi / 2], water_depth=DEPTH, panel_size=6.0, drift_methods=["far_field"])

@@ -1,4 +1,4 @@
-"""Validation identities of seaload.bem3d.validation: Haskind, energy flux, optical theorem.
+"""Validation identities of seaload.validation: Haskind, energy flux, optical theorem.
 
 Each identity is checked twice: against Capytaine's own coefficients of the same solve (the identity holds for
 the discrete solution up to the centroid quadrature of Green's identity) and against the independent
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from seaload.bem3d import solve_body, truncated_cylinder
-from seaload.bem3d import validation
+from seaload import validation
 from tests.oracles import cylinder as oracle
 
 RADIUS, DRAFT, DEPTH = 1.0, 1.0, 2.0

@@ -17,7 +17,7 @@ from scipy.integrate import quad
 from scipy.special import h1vp, jvp
 
 import seaload.drift as dr
-from seaload.bem3d._mesh import open_box_mesh
+from seaload.bem3d.meshes import open_box_mesh
 from seaload.motions import MassModel, hydrostatic_stiffness, inertia_matrix
 
 cpt.set_logging("ERROR")

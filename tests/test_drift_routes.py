@@ -48,7 +48,7 @@ import capytaine as cpt
 
 import seaload.drift as dr
 from seaload.bem3d import box_barge, truncated_cylinder
-from seaload.bem3d._mesh import open_box_mesh
+from seaload.bem3d.meshes import open_box_mesh
 from tests.oracles import cylinder_drift as oracle
 
 cpt.set_logging("ERROR")

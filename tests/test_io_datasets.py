@@ -108,12 +108,10 @@ def test_save_requires_provenance_and_named_dimensions(tmp_path):
 
 
 def test_stacked_studies_keep_every_part_provenance():
-    from seaload.sections.studies import combine_cases
-
     a = sio.finalize_dataset(_example(), parameters={"beam": 2.0}, method="2D bem")
     b = sio.finalize_dataset(_example(), parameters={"beam": 3.0, "depth": 10.0}, method="2D eigenfunction")
     c = sio.finalize_dataset(_example(), parameters={"beam": 4.0}, method="2D bem")
-    out = combine_cases({"a": a, "b": b, "c": c})
+    out = sio.stack_cases({"a": a, "b": b, "c": c})
     assert json.loads(out.attrs["parameters"]) == {"a": {"beam": 2.0}, "b": {"beam": 3.0, "depth": 10.0},
                                                    "c": {"beam": 4.0}}
     assert out.attrs["method"] == "2D bem + 2D eigenfunction"

@@ -15,7 +15,7 @@ from capytaine.bem.airy_waves import froude_krylov_force
 
 import seaload.morison as mo
 from seaload.constants import RIGID_BODY_DOFS
-from seaload.loads import MassDistribution, SegmentMass
+from seaload.motions import MassDistribution, SegmentMass
 from seaload.motions import MassModel, rao
 from seaload.waves import airy_waves_velocity
 

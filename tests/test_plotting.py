@@ -35,7 +35,7 @@ def test_shared_legend_without_labels_is_none():
 
 
 def test_round_off_panel_is_drawn_as_zero_and_methods_use_one_vocabulary():
-    from seaload.bem3d.studies import plot_panels
+    from seaload.papers.d.barge import plot_panels
 
     big = xr.concat([_curve(1.0), _curve(0.8)], dim=xr.DataArray(["far_field", "near_field"], dims="drift_method"))
     tiny = 1e-9 * big                               # a component that vanishes by symmetry: solver round-off

@@ -266,7 +266,7 @@ def test_eq24_rectangle_exact_and_triangle_paper_values():
     scaled = irregular.equivalent_rectangle_estimate(tri, 2) * math.sqrt(h / G)
     # paper A quotes 1.53 and 1.94 from eq. 24 (two decimals -> 5e-3)
     np.testing.assert_allclose(scaled, [1.53, 1.94], atol=5e-3)
-    assert irregular.paper_alpha(1) == 0.125
+    assert irregular.equivalent_rectangle_exponent(1) == 0.125
 
 
 # --------------------------------------------------------------------------
@@ -370,7 +370,7 @@ def test_invalid_arguments_raise():
     with pytest.raises(ValueError, match="empty"):
         irregular.irregular_frequencies([])
     with pytest.raises(ValueError, match="mode number"):
-        irregular.paper_alpha(0)
+        irregular.equivalent_rectangle_exponent(0)
 
 
 def test_collinear_disjoint_edges_are_valid():

@@ -24,8 +24,8 @@ from seaload.bem3d import box_barge, semi_submersible, solve_body, triangular_de
 from seaload.motions import MassModel, inertia_matrix, natural_frequency, rao
 from seaload.sections import rectangle as section_rectangle
 from seaload.shallow import (
-    prism_froude_krylov, rectangle, shallow_draft_2d, shallow_draft_3d, shallow_draft_rao, shallow_draft_strip,
-    triangle, twin_pontoons, polygon,
+    prism_froude_krylov, plan_rectangle, shallow_draft_2d, shallow_draft_3d, shallow_draft_rao, shallow_draft_strip,
+    plan_triangle, twin_pontoons, polygon,
 )
 from seaload.shallow.plate3d import _deep_free_surface_green, _green_function, plate_influence
 
@@ -43,7 +43,7 @@ def _dd(ds, name, dof):
 @pytest.fixture(scope="module")
 def af1():
     """Shallow-draft (0.1 m panels, 192 unknowns) and full 3D (0.1 m panels) datasets of the A-F1 barge."""
-    sd = shallow_draft_3d(rectangle(L, B), H, OMEGA, [HEAD, BEAM], panel_size=0.1, mass_model=MASS)
+    sd = shallow_draft_3d(plan_rectangle(L, B), H, OMEGA, [HEAD, BEAM], panel_size=0.1, mass_model=MASS)
     body = box_barge(L, B, H, panel_size=0.1, center_of_mass=(0.0, 0.0, 0.0), mass=MASS.mass)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")   # resolution warning at 9 rad/s (lambda = 0.76 m = 7.6 panels is fine)
@@ -54,12 +54,12 @@ def af1():
 # ------------------------------------------------------------------ inputs
 
 @pytest.mark.parametrize("args, kwargs, match", [
-    ((rectangle(L, B), -0.1, 1.0), {}, "draft"),
-    ((rectangle(L, B), 0.0, 1.0), {}, "draft"),
-    ((rectangle(L, B), H, 0.0), {}, "omega"),
-    ((rectangle(L, B), H, -1.0), {}, "omega"),
-    ((rectangle(L, B), H, 1.0), {"water_depth": 0.1}, "water_depth"),
-    ((rectangle(L, B), H, 1.0, 180.0), {}, "degrees"),
+    ((plan_rectangle(L, B), -0.1, 1.0), {}, "draft"),
+    ((plan_rectangle(L, B), 0.0, 1.0), {}, "draft"),
+    ((plan_rectangle(L, B), H, 0.0), {}, "omega"),
+    ((plan_rectangle(L, B), H, -1.0), {}, "omega"),
+    ((plan_rectangle(L, B), H, 1.0), {"water_depth": 0.1}, "water_depth"),
+    ((plan_rectangle(L, B), H, 1.0, 180.0), {}, "degrees"),
     (((2.4, 0.8), H, 1.0), {}, "PlanForm"),
 ])
 def test_bad_inputs_3d(args, kwargs, match):
@@ -74,7 +74,7 @@ def test_bad_inputs_3d(args, kwargs, match):
     (lambda: shallow_draft_2d(1.0, 0.1, 1.0, n_panels=1), "n_panels"),
     (lambda: shallow_draft_strip(4.0, 1.0, 0.1, 1.0, water_depth=0.05), "water_depth"),
     (lambda: twin_pontoons(2.0, 0.5, 0.4), "overlap"),
-    (lambda: rectangle(-1.0, 1.0), "length"),
+    (lambda: plan_rectangle(-1.0, 1.0), "length"),
     (lambda: polygon([[0, 0], [1, 0], [2, 0]]), "zero area"),
 ])
 def test_bad_inputs_other(call, match):
@@ -85,12 +85,12 @@ def test_bad_inputs_other(call, match):
 # ------------------------------------------------------------------ plan forms and Froude-Krylov
 
 def test_plan_moments_exact():
-    tri = triangle()
+    tri = plan_triangle()
     m = tri.moments()
     # equilateral-ish triangle 108 x 124.6 m: area = L B / 2, centroid at the origin by construction
     assert m["area"] == pytest.approx(108.0 * 124.6 / 2, rel=1e-12)
     assert np.allclose(m["center"], (0.0, 0.0), atol=1e-9 * 108)
-    r = rectangle(L, B).moments()
+    r = plan_rectangle(L, B).moments()
     assert r["Iyy"] == pytest.approx(L**3 * B / 12, rel=1e-12) and r["Ixx"] == pytest.approx(B**3 * L / 12, rel=1e-12)
 
 
@@ -103,7 +103,7 @@ def test_fk_surge_closed_form_rectangle(omega):
     kx, ky = k * np.cos(beta), k * np.sin(beta)
     i0 = L * B * np.sinc(kx * L / 2 / np.pi) * np.sinc(ky * B / 2 / np.pi)
     expected = -RHO * G * 1j * kx * (1 - np.exp(-k * H)) / k * i0
-    f = prism_froude_krylov(rectangle(L, B), H, omega, beta)[0, 0]
+    f = prism_froude_krylov(plan_rectangle(L, B), H, omega, beta)[0, 0]
     # quadrature of the plan integral is exact to round-off (plan.py), so 1e-10
     assert abs(f[0] - expected) <= 1e-10 * abs(RHO * G * L * B * H * k) + 1e-12
     # heave: rho g e^{-kh} I_0 (bottom pressure)
@@ -117,7 +117,7 @@ def test_fk_matches_capytaine_triangle_finite_depth():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         ref = solve_body(body, om, beta, water_depth=d)
-    fk = prism_froude_krylov(triangle(), 3.05, om, beta, water_depth=d)
+    fk = prism_froude_krylov(plan_triangle(), 3.05, om, beta, water_depth=d)
     ref_fk = ref.Froude_Krylov_force.transpose("omega", "wave_direction", "influenced_dof").values
     scale = np.abs(ref_fk).max(axis=(0, 1))   # per dof
     # Capytaine's one-point panel quadrature (6 m panels, k L up to 12) is the error: ~1 % of each dof's max
@@ -130,7 +130,7 @@ def test_diagonal_fix_consistent_with_capytaine_offdiagonal():
     # The closed-form deep-water G on z = 0 used for the self-influence must
     # agree with Capytaine's own off-diagonal coefficients (far panels,
     # where its one-point rule is accurate): within 1 % of |G|.
-    mesh = rectangle(L, B).mesh(0.1)
+    mesh = plan_rectangle(L, B).mesh(0.1)
     k = 5.0
     S, _ = _green_function().evaluate(mesh, mesh, free_surface=0.0, water_depth=np.inf, wavenumber=k,
                                       early_dot_product=False)
@@ -170,7 +170,7 @@ def test_af1_coefficients_close_to_3d_at_low_frequency(af1):
 def test_symmetric_matrices():
     # asymmetric plan (triangle, pitch-heave coupled): the collocation scheme is not exactly symmetric;
     # the measured asymmetry is < 0.5 % of sqrt(A_ii A_jj)
-    ds = shallow_draft_3d(triangle(), 3.05, [0.5, 0.8], 0.0, panel_size=10.0)
+    ds = shallow_draft_3d(plan_triangle(), 3.05, [0.5, 0.8], 0.0, panel_size=10.0)
     for name in ("added_mass", "radiation_damping"):
         m = ds[name].values
         norm = np.sqrt(np.abs(np.einsum("wii->wi", m)[:, :, None] * np.einsum("wii->wi", m)[:, None, :])) + 1e-30
@@ -227,8 +227,8 @@ def test_af1_resonance_frequencies_within_3_percent(af1):
 
 @pytest.fixture(scope="module")
 def beam_over_draft():
-    """The A-F1 plan at B/h = 8, 16, 32 (seaload.shallow.studies): full 3D on clustered boxes, 0.1 m panels (8 s)."""
-    from seaload.shallow import studies
+    """The A-F1 plan at B/h = 8, 16, 32 (seaload.papers.a.shallow): full 3D on clustered boxes, 0.1 m panels (8 s)."""
+    from seaload.papers.a import shallow as studies
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")   # resolution warning at 9 rad/s (lambda = 0.76 m, 7.6 plate panels)
@@ -278,7 +278,7 @@ def test_surge_eq18_long_waves(af1):
 
 def test_low_frequency_limits():
     om = np.array([0.2, 0.3])
-    ds = shallow_draft_3d(rectangle(L, B), H, om, [HEAD], panel_size=0.2, mass_model=MASS)
+    ds = shallow_draft_3d(plan_rectangle(L, B), H, om, [HEAD], panel_size=0.2, mass_model=MASS)
     r = shallow_draft_rao(ds)
     k = om**2 / G
     # heave follows the wave (1 m/m) and pitch the wave slope k (rad/m): within k L (~ 1 %) corrections
@@ -295,7 +295,7 @@ def test_low_frequency_limits():
 def test_finite_depth_close_to_capytaine():
     # shallow water (d = 0.5 m, k d ~ 1): same flat-plate error budget as deep water
     om, d = [3.0], 0.5
-    sd = shallow_draft_3d(rectangle(L, B), B / 16, om, [BEAM], water_depth=d, panel_size=0.1)
+    sd = shallow_draft_3d(plan_rectangle(L, B), B / 16, om, [BEAM], water_depth=d, panel_size=0.1)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         full = solve_body(box_barge(L, B, B / 16, panel_size=0.1), om, [BEAM], water_depth=d)
@@ -379,7 +379,7 @@ def test_strip_against_3d_shallow_long_barge():
     # L/B = 8: the strip integration of the 2D flat strip vs the 3D flat plate (same theory, no end effects)
     om = [3.0, 5.0]
     st = shallow_draft_strip(4.0, 0.5, 0.02, om, [BEAM])
-    s3 = shallow_draft_3d(rectangle(4.0, 0.5), 0.02, om, [BEAM], panel_size=0.0625)
+    s3 = shallow_draft_3d(plan_rectangle(4.0, 0.5), 0.02, om, [BEAM], panel_size=0.0625)
     for dof in ("Heave", "Roll"):
         a, a3 = _dd(st, "added_mass", dof), _dd(s3, "added_mass", dof)
         assert np.all(np.abs(a - a3) / a3 < 0.15), (dof, a, a3)          # measured 14 % / 2 % (ends)
@@ -409,7 +409,7 @@ def test_af3_triangle_surge_eq18_closed_form(period):
     # A-F3: eq. (18) surge of the triangular deck, |X1/a| = Z_1 |I_0| / (A h) in deep water
     # (CASES.md A-F3 [DER]), with I_0 from the edge formula above (independent of the plan quadrature)
     omega = 2 * np.pi / period
-    tri = triangle()
+    tri = plan_triangle()
     mass = MassModel(mass=RHO * tri.area * 3.05, radii_of_gyration=(30.0, 30.0, 40.0))
     ds = shallow_draft_3d(tri, 3.05, [omega], [0.0], panel_size=25.0, mass_model=mass)
     x1 = np.abs(shallow_draft_rao(ds).sel(radiating_dof="Surge").values[0, 0])
@@ -424,7 +424,7 @@ def test_af3_triangle_surge_eq18_closed_form(period):
 def test_af1_heave_raos_fine_3d():
     # the brief's 10 % criterion against a finer 3D mesh (0.05 m: 1152 hull + 768 lid panels; ~40 s)
     om = np.linspace(1.5, 9.0, 16)
-    sd = shallow_draft_3d(rectangle(L, B), H, om, [HEAD], panel_size=0.1, mass_model=MASS)
+    sd = shallow_draft_3d(plan_rectangle(L, B), H, om, [HEAD], panel_size=0.1, mass_model=MASS)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         full = solve_body(box_barge(L, B, H, panel_size=0.05, center_of_mass=(0, 0, 0), mass=MASS.mass), om, [HEAD])
@@ -446,15 +446,15 @@ def test_af2_semi_submersible_roll_follows_wave_slope_in_long_waves():
 
 
 def test_deterministic():
-    a = shallow_draft_3d(triangle(), 3.05, [0.6], [0.0, 1.0], panel_size=20.0)
-    b = shallow_draft_3d(triangle(), 3.05, [0.6], [0.0, 1.0], panel_size=20.0)
+    a = shallow_draft_3d(plan_triangle(), 3.05, [0.6], [0.0, 1.0], panel_size=20.0)
+    b = shallow_draft_3d(plan_triangle(), 3.05, [0.6], [0.0, 1.0], panel_size=20.0)
     for name in ("added_mass", "radiation_damping", "excitation_force"):
         assert np.array_equal(a[name].values, b[name].values)
     assert a.attrs["parameters"] == b.attrs["parameters"]
 
 
-@pytest.mark.parametrize("plan, h, depth", [(rectangle(L, B), 0.1, np.inf), (twin_pontoons(2.0, 0.4, 1.2), 0.1, 0.5),
-                                           (triangle(), 12.0, np.inf)])
+@pytest.mark.parametrize("plan, h, depth", [(plan_rectangle(L, B), 0.1, np.inf), (twin_pontoons(2.0, 0.4, 1.2), 0.1, 0.5),
+                                           (plan_triangle(), 12.0, np.inf)])
 def test_symmetry_reduction_is_exact(plan, h, depth):
     # the mirror-symmetry block reduction must reproduce the full solve; off-centre reference point
     # mixes the parities. Round-off for the rectangles; the triangle's mirrored triangular panels

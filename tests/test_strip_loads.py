@@ -12,7 +12,7 @@ midship bending moment and shear of a box against the 3D panel loads
 import numpy as np
 import pytest
 
-from seaload.loads import MassDistribution, SegmentMass
+from seaload.motions import MassDistribution, SegmentMass
 from seaload.loads import strip as strip_loads
 from seaload.motions import rao
 from seaload.sections import multi_hull, rectangle

@@ -10,18 +10,18 @@ import numpy as np
 import pytest
 from capytaine.bem.airy_waves import froude_krylov_force
 
-from seaload.bem3d._mesh import n_panels
+from seaload.bem3d.meshes import n_panels
 from seaload.constants import RIGID_BODY_DOFS
 from seaload.morison import discretise, morison_model
 from seaload.motions import rao
 from seaload.structures import (
     STRUCTURE_DATA,
     STRUCTURES,
-    paper_heading_to_wave_direction,
-    paper_motion_sign,
+    heading_to_wave_direction,
+    motion_sign,
     structure,
     table_rows,
-    wave_direction_to_paper_heading,
+    wave_direction_to_heading,
 )
 
 RHO, G = 1000.0, 9.81
@@ -235,20 +235,20 @@ def test_data_table_documents_every_value():
 def test_heading_conversion_round_trip_and_signs():
     beta = np.array([0.0, 45.0, 90.0, 180.0, 270.0])
     for paper in ("B", "C"):
-        wd = paper_heading_to_wave_direction(beta, paper)
-        np.testing.assert_allclose(wave_direction_to_paper_heading(wd, paper), beta, atol=1e-12)
+        wd = heading_to_wave_direction(beta, paper)
+        np.testing.assert_allclose(wave_direction_to_heading(wd, paper), beta, atol=1e-12)
     # head seas travel aft (towards -x); paper C's beam seas beta = 90 travel to starboard (-y)
-    np.testing.assert_allclose(paper_heading_to_wave_direction(0.0, "C"), np.pi)
-    np.testing.assert_allclose(paper_heading_to_wave_direction(90.0, "C"), 1.5 * np.pi)
+    np.testing.assert_allclose(heading_to_wave_direction(0.0, "C"), np.pi)
+    np.testing.assert_allclose(heading_to_wave_direction(90.0, "C"), 1.5 * np.pi)
     # paper axes = Capytaine's turned 180 deg about z: a proper rotation (det +1) that flips x and y
-    signs = [paper_motion_sign(d, "C") for d in ("Surge", "Sway", "Heave")]
+    signs = [motion_sign(d, "C") for d in ("Surge", "Sway", "Heave")]
     assert signs == [-1.0, -1.0, 1.0] and np.prod(signs) == 1.0
-    assert [paper_motion_sign(d, "C") for d in ("Roll", "Pitch", "Yaw")] == signs   # axial vectors alike
-    assert paper_motion_sign("Fy", "B") == paper_motion_sign("Sway", "B")
+    assert [motion_sign(d, "C") for d in ("Roll", "Pitch", "Yaw")] == signs   # axial vectors alike
+    assert motion_sign("Fy", "B") == motion_sign("Sway", "B")
     with pytest.raises(ValueError, match="paper"):
-        paper_heading_to_wave_direction(0.0, "A")
+        heading_to_wave_direction(0.0, "A")
     with pytest.raises(ValueError, match="unknown dof"):
-        paper_motion_sign("Heave2", "C")
+        motion_sign("Heave2", "C")
 
 
 def test_unknown_structure_raises():

@@ -17,6 +17,7 @@ import pytest
 
 from seaload.loads import restoring_stiffness
 from seaload.motions import rao as solve_rao
+from seaload.papers.b import semisub
 from seaload.structures import compare, structure
 from seaload.waves import wavenumber
 
@@ -141,7 +142,8 @@ def test_split_force_eq11_matches_morison_on_bare_hulls():
     # displacement, no waterplane) and compare the Morison centreline Fy with eq. 11
     import xarray as xr
 
-    from seaload.loads import Cut, MassDistribution, SegmentMass
+    from seaload.loads import Cut
+    from seaload.motions import MassDistribution, SegmentMass
     from seaload.morison import sectional_loads
     from seaload.waves import airy_waves_velocity
 
@@ -191,7 +193,7 @@ def test_added_mass_table_normalisation(msv):
     # B-T2's reading: A22, A33 / (rho V), A44, A55 / (rho V L^2), at the grid point lambda / L = 1.23 only
     omega = omega_of([1.23, 3.0], msv)
     ds = compare.motions(msv, omega, [BEAM], methods=("morison",))
-    t = compare.added_mass_table(msv, ds)
+    t = semisub.added_mass_table(msv, ds)
     rv = 1000.0 * msv.displaced_volume()
     a = ds.added_mass.isel(method=0, omega=0)
     a33 = float(a.sel(influenced_dof="Heave", radiating_dof="Heave"))
@@ -199,8 +201,8 @@ def test_added_mass_table_normalisation(msv):
     assert float(t.isel(method=0).sel(coefficient="A33")) == pytest.approx(a33 / rv, rel=1e-12)
     assert float(t.isel(method=0).sel(coefficient="A44")) == pytest.approx(a44 / (rv * 89.0**2), rel=1e-12)
     with pytest.raises(ValueError, match="not on the frequency grid"):
-        compare.added_mass_table(msv, ds, 1.5)
-    assert float(compare.paper_b_t2_table().sel({"method": "3d", "coefficient": "A33"})) == 2.06
+        semisub.added_mass_table(msv, ds, 1.5)
+    assert float(semisub.paper_b_t2_table().sel({"method": "3d", "coefficient": "A33"})) == 2.06
 
 
 def test_morison_drag_linearisation_damps_the_motions(msv):
@@ -221,4 +223,4 @@ def test_morison_drag_linearisation_damps_the_motions(msv):
 
 def test_paper_b_panels_refuses_unknown_figure_set():
     with pytest.raises(ValueError, match="motions' or 'loads'"):
-        compare.paper_b_panels({}, "drift")
+        semisub.paper_b_panels({}, "drift")

@@ -5,6 +5,7 @@ import pytest
 
 import seaload
 from seaload import waves
+from seaload.waves import angular_frequency, wavenumber
 
 G = 9.81
 
@@ -164,3 +165,21 @@ def test_wavenumber_overflow_is_a_clear_error():
 
     with pytest.raises(ValueError, match="too large"):
         wavenumber(1e160, 10.0)
+
+
+@pytest.mark.parametrize("depth", [np.inf, 5.0, 100.0])
+def test_angular_frequency_inverts_wavenumber(depth):
+    # wavenumber() solves omega^2 = g k tanh(k d) by Newton iteration (residual below 1e-12); angular_frequency
+    # is its closed-form inverse, so the round trip k -> omega -> k agrees to the solver's tolerance
+    lam = np.array([1.0, 10.0, 100.0, 1000.0])
+    k = 2 * np.pi / lam
+    omega = angular_frequency(k, depth)
+    np.testing.assert_allclose(wavenumber(omega, depth), k, rtol=1e-10)
+    if np.isinf(depth):
+        np.testing.assert_allclose(2 * np.pi * G / omega**2, lam, rtol=1e-12)   # deep water: lambda = 2 pi g / omega^2
+
+
+def test_angular_frequency_refuses_bad_wavenumbers():
+    for bad in (-1.0, np.nan, np.inf):
+        with pytest.raises(ValueError, match="wavenumber"):
+            angular_frequency(bad)

@@ -10,11 +10,16 @@ Waves
 2D sections (paper A §3-4, paper D macroelements)
     Section, solve_section, irregular_frequencies; builders in :mod:`seaload.sections`
     (``rectangle``, ``triangle``, ``circle``, ``semicircle``, ``multi_hull``).
+Shallow-draft bodies (paper A §3)
+    :mod:`seaload.shallow` (plan forms ``plan_rectangle``, ``plan_triangle``, ``twin_pontoons``;
+    ``shallow_draft_3d``, ``shallow_draft_strip``).
 Strip theory (papers B, C, D)
     Strip, StripHull, prismatic, strip_theory (:mod:`seaload.strip`).
 3D panel method, Capytaine (every paper)
     solve_body (:mod:`seaload.bem3d`: ``box_barge``, ``semi_submersible``, ``truncated_cylinder``, ``converge``,
-    and the validation identities of :mod:`seaload.bem3d.validation`).
+    the mesh builders in :mod:`seaload.bem3d.meshes`); the validation identities of a 3D solution (Haskind,
+    energy flux, optical theorem, through the far-field Kochin functions of :mod:`seaload.drift`) in
+    :mod:`seaload.validation`.
 Morison (paper B)
     morison_model (:mod:`seaload.morison`).
 Motions, loads, drift
@@ -22,21 +27,25 @@ Motions, loads, drift
     (:mod:`seaload.drift`).
 Structures of the papers
     structure (:mod:`seaload.structures`: MSV, Simon Stevin, SWATH, GVA 4000).
-Frequency grids
-    resolve_peaks, peak_resolution (:mod:`seaload.grids`: refine a study's grid until every peak is resolved).
+Frequency grids and peaks
+    resolve_peaks, peak_resolution (:mod:`seaload.grids`: refine a study's grid until every peak is resolved);
+    :mod:`seaload.peaks` (``peak``, ``first_peak``: where a sampled curve peaks).
 Long-term statistics (beyond paper C)
     scatter_diagram, north_atlantic_scatter, sea_state_statistics, long_term_exceedance, level_at_exceedance,
     return_level, environmental_contour, contour_extremes (:mod:`seaload.statistics`).
-The papers' stated numbers
-    :mod:`seaload.papers_numbers` (``STATED``, ``compare_stated``: paper / ours / difference tables).
+The papers (the top layer: their tables and drivers, one subpackage per paper)
+    :mod:`seaload.papers` (``papers.a``: irregular, shallow, hybrid; ``papers.b.semisub``; ``papers.c.gva4000``;
+    ``papers.d``: barge, rectangles); the papers' stated numbers in :mod:`seaload.papers.stated`
+    (``STATED``, ``compare_stated``: paper / ours / difference tables).
 Datasets
-    finalize_dataset, save_dataset, load_dataset (:mod:`seaload.io`).
+    finalize_dataset, save_dataset, load_dataset, stack_cases (:mod:`seaload.io`).
 Constants
     DEFAULTS, RIGID_BODY_DOFS.
 
 Subpackages are organised by physics concept: ``waves``, ``spectra``, ``sections``, ``strip``, ``bem3d``,
-``morison``, ``motions``, ``loads``, ``drift``, ``grids``, ``statistics``, ``sweep``, ``progress`` (the progress
-bars of long loops), ``io``, ``workbook`` (the notebook runner).
+``shallow``, ``hybrid``, ``morison``, ``motions``, ``loads``, ``drift``, ``structures``, ``grids``, ``peaks``,
+``statistics``, ``sweep``, ``progress`` (the progress bars and CPU timings of long loops), ``io``, ``workbook``
+(the notebook runner); above them ``papers`` (ARCHITECTURE.md draws the layers).
 """
 
 import os
@@ -64,7 +73,7 @@ _API = {
     **dict.fromkeys(("wavenumber", "evanescent_wavenumbers", "wavelength", "group_velocity",
                      "airy_waves_potential", "airy_waves_velocity", "airy_waves_pressure",
                      "airy_waves_free_surface_elevation"), "waves"),
-    **dict.fromkeys(("finalize_dataset", "load_dataset", "save_dataset"), "io"),
+    **dict.fromkeys(("finalize_dataset", "load_dataset", "save_dataset", "stack_cases"), "io"),
     **dict.fromkeys(("Section", "irregular_frequencies", "solve_section"), "sections"),
     **dict.fromkeys(("MassModel", "rao"), "motions"),
     "solve_body": "bem3d",
@@ -78,9 +87,9 @@ _API = {
                     "statistics"),
 }
 
-_SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "papers_numbers",
-                "paths", "plotting", "progress", "sections", "shallow", "spectra", "statistics", "strip", "structures",
-                "sweep", "waves", "workbook")
+_SUBPACKAGES = ("bem3d", "constants", "drift", "grids", "hybrid", "io", "loads", "morison", "motions", "papers",
+                "paths", "peaks", "plotting", "progress", "sections", "shallow", "spectra", "statistics", "strip",
+                "structures", "sweep", "validation", "waves", "workbook")
 
 __all__ = sorted(_API)
 

@@ -8,14 +8,15 @@ One bar, :class:`ProgressBar`, drawn where a person is watching and nowhere else
   kernels' environment, so progress never enters an executed notebook's stored outputs or what nbval compares
   (those stay byte-identical between runs).
 
-:func:`progress` wraps an iterable, as ``tqdm`` does, without the dependency.
+:func:`progress` wraps an iterable, as ``tqdm`` does, without the dependency.  :func:`timed` measures the
+CPU time of one call (the cost per frequency that the papers' method comparisons report).
 """
 
 import os
 import sys
 import time
 
-__all__ = ["ProgressBar", "progress", "PROGRESS_ENV", "progress_enabled"]
+__all__ = ["ProgressBar", "progress", "PROGRESS_ENV", "progress_enabled", "timed", "TIMING_ATTR", "without_timings"]
 
 #: ``"0"`` turns every bar off (set by the runner and the tests for the kernels they start).
 PROGRESS_ENV = "SEALOAD_PROGRESS"
@@ -118,3 +119,21 @@ def progress(iterable, label, *, total=None, unit="steps", enabled=True):
         for item in iterable:
             yield item
             bar.update()
+
+
+#: Prefix of the attrs ``<TIMING_ATTR>_<method>`` (CPU seconds per frequency) that method comparisons record.
+TIMING_ATTR = "cpu_seconds_per_omega"
+
+
+def timed(fn):
+    """``(fn(), CPU seconds)``: the result of the call and the process CPU time it took (``time.process_time``)."""
+    t0 = time.process_time()
+    out = fn()
+    return out, time.process_time() - t0
+
+
+def without_timings(ds):
+    """``ds`` without the machine-dependent ``cpu_seconds_per_omega_*`` attrs (deterministic bytes on disk)."""
+    out = ds.copy()
+    out.attrs = {k: v for k, v in ds.attrs.items() if not k.startswith(TIMING_ATTR)}
+    return out

@@ -405,7 +405,7 @@ def _spreading_weights(wave_direction, s, main_direction):
 # ------------------------------------------------------------------ response statistics
 
 
-def _as_rao(omega, rao, wave_direction):
+def check_rao(omega, rao, wave_direction):
     """Validate ``rao``: ``(omega, H, has_direction_axis, wave_direction, extra_dims, extra_coords, units)``.
 
     H is a numpy array ordered (omega[, wave_direction], *extra_dims).
@@ -548,7 +548,7 @@ def response_statistics(omega, rao, spectrum, *, wave_direction=None, spreading_
     long-crested variance whatever the grid.  The integral over omega is the
     trapezoidal rule over the given grid (see :func:`spectral_moment`).
     """
-    omega, h, has_dir, wave_direction, extra, coords, units = _as_rao(omega, rao, wave_direction)
+    omega, h, has_dir, wave_direction, extra, coords, units = check_rao(omega, rao, wave_direction)
     s = _as_spectrum(omega, spectrum)
     power = np.abs(h) ** 2 * s.reshape((-1,) + (1,) * (h.ndim - 1))  # |H|^2 S, [r]^2 s/rad
     moments = {n: spectral_moment(omega, power, n) for n in (0, 1, 2)}
@@ -635,7 +635,7 @@ def significant_response_curve(rao, hs, t1_values, *, omega=None, wave_direction
     if t1_values.ndim != 1 or t1_values.size == 0:
         raise ValueError(f"t1_values must be a 1-D array of mean periods (s), got shape {t1_values.shape}")
     hs = _check_positive_scalar(hs, "hs", "m")
-    grid = _as_rao(omega, rao, wave_direction)[0]
+    grid = check_rao(omega, rao, wave_direction)[0]
     curves, fraction = [], []
     for t1 in t1_values:
         s = issc_spectrum(grid, hs, t1=_check_positive_scalar(t1, "t1", "s"))

@@ -256,9 +256,9 @@ def _heading_weights(heading_probability):
 
 def _unit_hs_statistics(rao, period_name, periods, *, omega, wave_direction, spreading_s, main_direction):
     """``std`` and ``tz`` of the response for Hs = 1 m, one ISSC spectrum per period value (dim period_name)."""
-    from .spectra import _as_rao  # the one validation of an rao and its grid
+    from .spectra import check_rao  # the one validation of an rao and its grid
 
-    grid = _as_rao(omega, rao, wave_direction)[0]
+    grid = check_rao(omega, rao, wave_direction)[0]
     out = []
     for t in periods:
         s = issc_spectrum(grid, 1.0, **{period_name: float(t)})
@@ -283,7 +283,7 @@ def sea_state_statistics(rao, hs, period, *, period_name="tz", omega=None, wave_
     rao : xarray.DataArray
         Complex transfer function per unit wave amplitude on ``omega`` [, ``wave_direction``, extra dims such
         as ``load``], as for :func:`seaload.spectra.response_statistics` (e.g. ``internal_load`` of
-        :func:`seaload.structures.studies.gva4000_study`, or the short-term study's rao).
+        :func:`seaload.papers.c.gva4000.gva4000_study`, or the short-term study's rao).
     hs, period : xarray.DataArray or array_like
         Significant wave heights (m) and periods (s) of the sea states, broadcast against each other, e.g.
         the ``hs`` and ``tz`` coordinates of a scatter diagram, or the points of a contour (dim ``angle``).

@@ -17,6 +17,7 @@ LOG = logging.getLogger(__name__)
 
 __all__ = [
     "wavenumber",
+    "angular_frequency",
     "evanescent_wavenumbers",
     "wavelength",
     "wave_period",
@@ -28,6 +29,7 @@ __all__ = [
     "airy_waves_free_surface_elevation",
     "check_omega",
     "check_water_depth",
+    "check_wave_direction",
 ]
 
 _MAX_NEWTON = 60
@@ -58,6 +60,17 @@ def check_water_depth(water_depth, name="water_depth"):
     if np.any(np.isnan(water_depth)) or np.any(water_depth <= 0.0):
         raise ValueError(f"{name} must be > 0 m (np.inf for deep water), got {water_depth!r}")
     return water_depth
+
+
+def check_wave_direction(wave_direction):
+    """``wave_direction`` as a non-empty 1-D float array, rad; ValueError if not finite or beyond 2 pi (degrees?)."""
+    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    if beta.ndim != 1 or beta.size == 0 or not np.all(np.isfinite(beta)):
+        raise ValueError(f"wave_direction must be finite (rad), got {wave_direction!r}")
+    if np.any(np.abs(beta) > 2 * np.pi + 1e-12):
+        raise ValueError(f"|wave_direction| > 2 pi: {beta.tolist()} -- wave_direction is in radians "
+                         "(degrees given by mistake? use np.radians)")
+    return beta
 
 
 def _check_g(g):
@@ -188,6 +201,27 @@ def evanescent_wavenumbers(omega, water_depth, n, g=G):
             break
         x = x_new
     return x / water_depth
+
+
+def angular_frequency(k, water_depth=np.inf, g=G):
+    """Angular frequency omega, rad/s, of waves of wavenumber ``k`` (rad/m): the dispersion relation
+    ``omega**2 = g k tanh(k d)`` solved for omega (explicit; deep water ``omega**2 = g k``).
+
+    The inverse of :func:`wavenumber`.  Waves of length lambda: ``angular_frequency(2 * np.pi / lambda)``.
+
+    Parameters
+    ----------
+    k : array_like
+        Wavenumber, rad/m, finite and >= 0.
+    water_depth : float, default inf
+        Depth d, m (a scalar; inf for deep water).
+    g : float
+        Acceleration of gravity, m/s^2.
+    """
+    k = np.asarray(k, float)
+    if np.any(~np.isfinite(k)) or np.any(k < 0):
+        raise ValueError("the wavenumber k (rad/m) must be finite and >= 0")
+    return np.sqrt(g * k * (np.tanh(k * water_depth) if np.isfinite(water_depth) else 1.0))
 
 
 def wavelength(omega, water_depth=np.inf, g=G):

@@ -26,12 +26,13 @@ import warnings
 
 import numpy as np
 import capytaine as cpt
-from scipy.spatial import cKDTree
 
 from ..constants import DEFAULTS
 from ..resolution import ResolutionWarning  # shared with the 2D panel method
 from ..waves import wavenumber, check_omega, check_water_depth
-from ._mesh import MeshBuilder, cosine_nodes, grid_faces, n_panels, open_box_mesh, ring_nodes, max_edge_length
+from .meshes import (MeshBuilder, add_cylinder, add_disk_plate, add_prism, add_rect_plate, add_triangle_plate, check_lengths,
+                     cosine_nodes, grid_faces, is_mirror_symmetric, max_edge_length, n_panels, open_box_mesh, ring_nodes,
+                     _z_levels)
 
 LOG = logging.getLogger(__name__)
 
@@ -102,12 +103,6 @@ def _resolve_panel_size(panel_size, omega_max, panels_per_wavelength, water_dept
     if not (np.isfinite(panel_size) and panel_size > 0):
         raise ValueError(f"panel_size must be finite and > 0 m, got {panel_size!r}")
     return panel_size
-
-
-def _positive(**values):
-    for name, v in values.items():
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be finite and > 0 m, got {v!r}")
 
 
 def max_panel_size(body):
@@ -227,25 +222,11 @@ def check_body(body, water_depth=np.inf):
     return body
 
 
-def _is_mirror_symmetric(mesh, axis, tol):
-    """True if ``mesh`` (a Mesh) is mirror-symmetric in the plane ``x[axis] = 0``."""
-    c = mesh.faces_centers
-    m = c.copy()
-    m[:, axis] *= -1
-    dist, idx = cKDTree(c).query(m)
-    if np.any(dist > tol):
-        return False
-    n = mesh.faces_normals[idx].copy()
-    n[:, axis] *= -1
-    return bool(np.allclose(n, mesh.faces_normals, atol=1e-6)
-                and np.allclose(mesh.faces_areas[idx], mesh.faces_areas, rtol=1e-6))
-
-
 def _symmetry_planes(mesh, tol):
     """Mirror planes of ``mesh`` among x = 0 (``"yOz"``) and y = 0 (``"xOz"``)."""
     size = float(np.ptp(mesh.vertices, axis=0).max())
     tol = tol * max(1.0, size)
-    return {plane for plane, axis in (("yOz", 0), ("xOz", 1)) if _is_mirror_symmetric(mesh, axis, tol)}
+    return {plane for plane, axis in (("yOz", 0), ("xOz", 1)) if is_mirror_symmetric(mesh, axis, tol)}
 
 
 def _with_symmetries(mesh, planes):
@@ -350,168 +331,6 @@ def _check_lid_clearance(hull, lid_mesh, name):
 
 
 # --------------------------------------------------------------------------
-#  Geometry primitives
-# --------------------------------------------------------------------------
-
-def _z_levels(z0, z1, h, *, cut=0.0):
-    """Nodes from z0 to z1 (z0 < z1) with spacing <= h, including ``cut`` when inside.
-
-    Above the waterline a single row is kept: it is clipped away anyway.
-    """
-    if z1 <= z0:
-        raise ValueError("empty vertical range")
-    if z0 < cut < z1:
-        below = np.linspace(z0, cut, n_panels(cut - z0, h) + 1)
-        return np.concatenate([below, [z1]])
-    return np.linspace(z0, z1, n_panels(z1 - z0, h) + 1)
-
-
-def _section_profile(half_beam, z_bottom, bilge_radius, h):
-    """Lower half-section y >= 0: flat bottom from y = 0, then the bilge arc.
-
-    Returns the (y, z) nodes from (0, z_bottom) to (half_beam, z_bottom + r).
-    """
-    r = bilge_radius
-    flat = half_beam - r
-    pts = [(y, z_bottom) for y in np.linspace(0.0, flat, n_panels(flat, h) + 1)] if flat > 0 else [(0.0, z_bottom)]
-    if r > 0:
-        n_arc = n_panels(0.5 * np.pi * r, h, minimum=2)
-        a = np.linspace(-0.5 * np.pi, 0.0, n_arc + 1)[1:]
-        pts += [(flat + r * np.cos(t), z_bottom + r + r * np.sin(t)) for t in a]
-    return np.array(pts)
-
-
-def _add_prism(builder, *, x0, x1, yc, half_beam, z_bottom, z_top, h, bilge_radius=0.0,
-               closed_top=False, top_builder=None):
-    """Box (x0..x1, yc +- half_beam, z_bottom..z_top) with optional rounded bilges.
-
-    The sides extend to ``z_top``; the top face is added only if
-    ``closed_top`` (by ``top_builder(builder, z_top)`` if given).
-    """
-    r = bilge_radius
-    low = _section_profile(half_beam, z_bottom, r, h)               # y >= 0, lower part
-    z_side = _z_levels(z_bottom + r, z_top, h)[1:]                   # vertical walls (first node is in `low`)
-    right = np.vstack([low, np.column_stack([np.full(len(z_side), half_beam), z_side])])
-    left = right[::-1].copy()
-    left[:, 0] *= -1
-    profile = np.vstack([left[:-1], right])                         # left[-1] == right[0] == (0, z_bottom)
-    profile[:, 0] += yc
-    xs = np.linspace(x0, x1, n_panels(x1 - x0, h, even=True) + 1)
-    nodes = np.empty((len(xs), len(profile), 3))
-    nodes[:, :, 0] = xs[:, None]
-    nodes[:, :, 1] = profile[None, :, 0]
-    nodes[:, :, 2] = profile[None, :, 1]
-    zmid = 0.5 * (z_bottom + z_top)
-
-    def outward_section(c):
-        v = c.copy()
-        v[:, 0] = 0.0
-        v[:, 1] -= yc
-        v[:, 2] -= zmid
-        return v
-    builder.add_grid(nodes, outward_section)
-
-    # End caps: a band under the bilge arcs, then a rectangle up to z_top.
-    y_low = np.concatenate([-low[:0:-1, 0], low[:, 0]]) + yc
-    z_low = np.concatenate([low[:0:-1, 1], low[:, 1]])
-    z_mid = z_bottom + r
-    for x, sign in ((x0, -1.0), (x1, 1.0)):
-        if r > 0:
-            nb = n_panels(r, h)
-            t = np.linspace(0.0, 1.0, nb + 1)
-            band = np.empty((len(y_low), nb + 1, 3))
-            band[:, :, 0] = x
-            band[:, :, 1] = y_low[:, None]
-            band[:, :, 2] = z_low[:, None] + t[None, :] * (z_mid - z_low[:, None])
-            builder.add_grid(band, (sign, 0.0, 0.0))
-        zz = _z_levels(z_mid, z_top, h)
-        rect = np.empty((len(y_low), len(zz), 3))
-        rect[:, :, 0] = x
-        rect[:, :, 1] = y_low[:, None]
-        rect[:, :, 2] = zz[None, :]
-        builder.add_grid(rect, (sign, 0.0, 0.0))
-    if closed_top:
-        if top_builder is not None:
-            top_builder(builder, z_top)
-        else:
-            ys = np.linspace(yc - half_beam, yc + half_beam, n_panels(2 * half_beam, h, even=True) + 1)
-            top = np.empty((len(xs), len(ys), 3))
-            top[:, :, 0] = xs[:, None]
-            top[:, :, 1] = ys[None, :]
-            top[:, :, 2] = z_top
-            builder.add_grid(top, (0.0, 0.0, 1.0))
-
-
-def _add_cylinder(builder, p1, p2, radius, h, *, caps=True):
-    """Closed circular cylinder from ``p1`` to ``p2`` (any orientation), flat end caps."""
-    p1, p2 = np.asarray(p1, float), np.asarray(p2, float)
-    axis = p2 - p1
-    length = float(np.linalg.norm(axis))
-    if length <= 0:
-        raise ValueError("cylinder end points coincide")
-    e = axis / length
-    helper = np.array([0.0, 0.0, 1.0]) if abs(e[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    e1 = np.cross(e, helper)
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(e, e1)
-    nt = 4 * n_panels(0.5 * np.pi * radius, h, minimum=2)
-    theta = np.linspace(0.0, 2 * np.pi, nt + 1)
-    t = np.linspace(0.0, 1.0, n_panels(length, h) + 1)
-    ring = radius * (np.cos(theta)[:, None] * e1 + np.sin(theta)[:, None] * e2)
-    nodes = p1 + t[:, None, None] * axis + ring[None, :, :]
-
-    def radial(c):
-        d = c - p1
-        return d - (d @ e)[:, None] * e
-    builder.add_grid(nodes, radial)
-    if caps:
-        nr = n_panels(radius, h)
-        for p, sign in ((p1, -1.0), (p2, 1.0)):
-            rr = np.linspace(radius / nr, radius, nr)
-            disk = p + rr[:, None, None] * ring[None, :-1, :] / radius
-            builder.add_fan(p, disk[0], sign * e)
-            if nr > 1:
-                closed = np.concatenate([disk, disk[:, :1]], axis=1)
-                builder.add_grid(closed, sign * e)
-
-
-def _add_rect_plate(builder, xs, ys, z, outward=(0.0, 0.0, -1.0)):
-    """Horizontal structured plate on the node lines ``xs`` x ``ys`` at height ``z``."""
-    plate = np.empty((len(xs), len(ys), 3))
-    plate[..., 0], plate[..., 1], plate[..., 2] = np.asarray(xs)[:, None], np.asarray(ys)[None, :], z
-    builder.add_grid(plate, outward)
-
-
-def _add_disk_plate(builder, centre, ring, h, outward=(0.0, 0.0, -1.0)):
-    """Horizontal disk bounded by the closed polygon ``ring`` (n, 3): rings plus a central fan."""
-    centre = np.asarray(centre, float)
-    ring = np.asarray(ring, float)
-    radius = float(np.linalg.norm(ring[0] - centre))
-    nr = n_panels(radius, h)
-    t = np.linspace(1.0 / nr, 1.0, nr)
-    disk = centre + t[:, None, None] * (ring - centre)[None, :, :]
-    builder.add_fan(centre, disk[0], outward)
-    if nr > 1:
-        closed = np.concatenate([disk, disk[:, :1]], axis=1)
-        builder.add_grid(closed, outward)
-
-
-def _add_triangle_plate(builder, xb, xa, half_base, z, h, outward):
-    """Isosceles triangle, base of half-width ``half_base`` at x = xb, apex (xa, 0), at height z."""
-    side = np.hypot(xa - xb, half_base)
-    xs = np.linspace(xb, xa, n_panels(side, h) + 1)          # the inclined edges are the longest
-    half = half_base * (xa - xs) / (xa - xb)
-    for i in range(len(xs) - 1):
-        ny = n_panels(2 * half[i], h, even=True)
-        t = np.linspace(-1.0, 1.0, ny + 1)
-        col = np.empty((2, ny + 1, 3))
-        col[0, :, 0], col[1, :, 0] = xs[i], xs[i + 1]
-        col[0, :, 1], col[1, :, 1] = half[i] * t, half[i + 1] * t
-        col[:, :, 2] = z
-        builder.add_grid(col, outward)
-
-
-# --------------------------------------------------------------------------
 #  Hulls
 # --------------------------------------------------------------------------
 
@@ -539,7 +358,7 @@ def hemisphere(radius=1.0, *, panel_size=None, omega_max=None, panels_per_wavele
     -------
     capytaine.FloatingBody
     """
-    _positive(radius=radius)
+    check_lengths(radius=radius)
     h = _resolve_panel_size(panel_size, omega_max, panels_per_wavelength, np.inf, DEFAULTS["g"])
     n = n_panels(0.5 * np.pi * radius, h)
     mesh = cpt.mesh_sphere(radius=radius, resolution=(2 * n, 4 * n), axial_symmetry=True,
@@ -593,7 +412,7 @@ def truncated_cylinder(radius, draft, *, panel_size, clustering=0.6, lid=False, 
     capytaine.FloatingBody
         Hull mesh a ``capytaine.RotationSymmetricMesh``.
     """
-    _positive(radius=radius, draft=draft, panel_size=panel_size)
+    check_lengths(radius=radius, draft=draft, panel_size=panel_size)
     if not 0.0 <= clustering <= 1.0:
         raise ValueError(f"clustering must be in [0, 1], got {clustering!r}")
     if np.isfinite(water_depth) and water_depth <= draft:
@@ -656,17 +475,17 @@ def box_barge(length, beam, draft, *, panel_size=None, omega_max=None, panels_pe
     capytaine.FloatingBody
         Quarter mesh with the two reflection symmetries.
     """
-    _positive(length=length, beam=beam, draft=draft)
+    check_lengths(length=length, beam=beam, draft=draft)
     h = _resolve_panel_size(panel_size, omega_max, panels_per_wavelength, water_depth, DEFAULTS["g"])
     if not 0.0 <= bilge_radius < min(draft, beam / 2):
         raise ValueError(f"bilge_radius must be in [0, min(draft, beam/2)) m, got {bilge_radius!r}")
     b = MeshBuilder()
-    _add_prism(b, x0=-length / 2, x1=length / 2, yc=0.0, half_beam=beam / 2, z_bottom=-draft,
+    add_prism(b, x0=-length / 2, x1=length / 2, yc=0.0, half_beam=beam / 2, z_bottom=-draft,
                z_top=min(h, draft), h=h, bilge_radius=bilge_radius)
     name = f"box_{length:g}x{beam:g}x{draft:g}"
     if lid:
         lb = MeshBuilder()
-        _add_rect_plate(lb, np.linspace(-length / 2, length / 2, n_panels(length, h, even=True) + 1),
+        add_rect_plate(lb, np.linspace(-length / 2, length / 2, n_panels(length, h, even=True) + 1),
                         np.linspace(-beam / 2, beam / 2, n_panels(beam, h, even=True) + 1), 0.0)
         lid = lb.build(f"lid_{name}")
     return make_body(b.build(name), lid=lid, rotation_center=rotation_center, water_depth=water_depth,
@@ -710,11 +529,11 @@ def clustered_box_barge(length, beam, draft, *, panel_size=None, panels=None, li
     capytaine.FloatingBody
         Rigid-body dofs about the origin (waterline, midship, centreline).
     """
-    _positive(length=length, beam=beam, draft=draft)
+    check_lengths(length=length, beam=beam, draft=draft)
     if (panel_size is None) == (panels is None):
         raise ValueError("give exactly one of panel_size (m) and panels (nx, ny, nz)")
     if panel_size is not None:
-        _positive(panel_size=panel_size)
+        check_lengths(panel_size=panel_size)
         panels = tuple(max(2, 2 * math.ceil(np.pi * s / (4 * panel_size))) for s in (length, beam)) + (
             max(2, math.ceil(np.pi * draft / (2 * panel_size))),)
     panels = tuple(panels)
@@ -724,7 +543,7 @@ def clustered_box_barge(length, beam, draft, *, panel_size=None, panels=None, li
     name = f"clustered_box_{length:g}x{beam:g}x{draft:g}"
     if lid:
         lb = MeshBuilder()
-        _add_rect_plate(lb, cosine_nodes(-length / 2, length / 2, nx), cosine_nodes(-beam / 2, beam / 2, ny), 0.0)
+        add_rect_plate(lb, cosine_nodes(-length / 2, length / 2, nx), cosine_nodes(-beam / 2, beam / 2, ny), 0.0)
         lid = lb.build(f"lid_{name}")
     return make_body(open_box_mesh(length, beam, draft, nx, ny, nz, cosine=True), lid=lid,
                      water_depth=water_depth, center_of_mass=center_of_mass, mass=mass, name=name)
@@ -755,13 +574,13 @@ def triangular_deck(length=108.0, beam=124.6, draft=3.05, *, panel_size=None, om
     -------
     capytaine.FloatingBody
     """
-    _positive(length=length, beam=beam, draft=draft)
+    check_lengths(length=length, beam=beam, draft=draft)
     h = _resolve_panel_size(panel_size, omega_max, panels_per_wavelength, water_depth, DEFAULTS["g"])
     xb, xa = -length / 3, 2 * length / 3
     z_top = min(h, draft)
     b = MeshBuilder()
     # Bottom: columns in x, each with its own (even) number of panels across.
-    _add_triangle_plate(b, xb, xa, beam / 2, -draft, h, (0.0, 0.0, -1.0))
+    add_triangle_plate(b, xb, xa, beam / 2, -draft, h, (0.0, 0.0, -1.0))
     zz = _z_levels(-draft, z_top, h)
     # Walls: base, then the two inclined sides.
     corners = [((xb, -beam / 2), (xb, beam / 2)), ((xb, beam / 2), (xa, 0.0)), ((xa, 0.0), (xb, -beam / 2))]
@@ -780,7 +599,7 @@ def triangular_deck(length=108.0, beam=124.6, draft=3.05, *, panel_size=None, om
     name = f"triangle_{length:g}x{beam:g}x{draft:g}"
     if lid:
         lb = MeshBuilder()
-        _add_triangle_plate(lb, xb, xa, beam / 2, 0.0, h, (0.0, 0.0, -1.0))
+        add_triangle_plate(lb, xb, xa, beam / 2, 0.0, h, (0.0, 0.0, -1.0))
         lid = lb.build(f"lid_{name}")
     return make_body(b.build(name), lid=lid, rotation_center=rotation_center, water_depth=water_depth,
                      panel_size=h, center_of_mass=center_of_mass, mass=mass, name=name)
@@ -880,7 +699,7 @@ def semi_submersible(pontoon_length, pontoon_beam, pontoon_height, pontoon_spaci
     -------
     capytaine.FloatingBody
     """
-    _positive(pontoon_length=pontoon_length, pontoon_beam=pontoon_beam, pontoon_height=pontoon_height,
+    check_lengths(pontoon_length=pontoon_length, pontoon_beam=pontoon_beam, pontoon_height=pontoon_height,
               pontoon_spacing=pontoon_spacing, draft=draft)
     if not pontoon_spacing > pontoon_beam:
         raise ValueError(f"pontoon_spacing {pontoon_spacing:g} m must exceed pontoon_beam {pontoon_beam:g} m")
@@ -896,7 +715,7 @@ def semi_submersible(pontoon_length, pontoon_beam, pontoon_height, pontoon_spaci
     lb = MeshBuilder()
     for yc in (-pontoon_spacing / 2, pontoon_spacing / 2):
         if z_deck > 0:
-            _add_rect_plate(lb, np.linspace(-pontoon_length / 2, pontoon_length / 2,
+            add_rect_plate(lb, np.linspace(-pontoon_length / 2, pontoon_length / 2,
                                             n_panels(pontoon_length, h, even=True) + 1),
                             np.linspace(yc - pontoon_beam / 2, yc + pontoon_beam / 2,
                                         n_panels(pontoon_beam, h, even=True) + 1), 0.0)
@@ -906,7 +725,7 @@ def semi_submersible(pontoon_length, pontoon_beam, pontoon_height, pontoon_spaci
                                                            pontoon_beam / 2, on_this, h)
         else:
             top_builder, rings = None, []
-        _add_prism(b, x0=-pontoon_length / 2, x1=pontoon_length / 2, yc=yc, half_beam=pontoon_beam / 2,
+        add_prism(b, x0=-pontoon_length / 2, x1=pontoon_length / 2, yc=yc, half_beam=pontoon_beam / 2,
                    z_bottom=z_keel, z_top=z_deck if z_deck < 0 else min(z_deck, h), h=h,
                    closed_top=z_deck < 0, top_builder=top_builder)
         top = z_keel + column_height if column_height is not None else h
@@ -920,14 +739,14 @@ def semi_submersible(pontoon_length, pontoon_beam, pontoon_height, pontoon_spaci
             wall[..., 1] = ycc + ring[:, 1][:, None]
             wall[..., 2] = zz[None, :]
             b.add_grid(wall, lambda c, xc=xc, ycc=ycc: np.column_stack([c[:, 0] - xc, c[:, 1] - ycc, 0 * c[:, 2]]))
-            _add_disk_plate(lb, (xc, ycc, 0.0), np.column_stack([xc + circle[:, 0], ycc + circle[:, 1],
+            add_disk_plate(lb, (xc, ycc, 0.0), np.column_stack([xc + circle[:, 0], ycc + circle[:, 1],
                                                                    np.zeros(len(circle))]), h)
     unplaced = [c for c in columns if min(abs(c[1] - s * pontoon_spacing / 2) for s in (-1, 1)) >= pontoon_beam / 2]
     if unplaced:
         raise ValueError(f"columns {unplaced} do not stand on a pontoon")
     for p1, p2, d in (bracings or ()):
-        _positive(bracing_diameter=d)
-        _add_cylinder(b, p1, p2, d / 2, h)
+        check_lengths(bracing_diameter=d)
+        add_cylinder(b, p1, p2, d / 2, h)
     name = f"semi_{pontoon_length:g}x{pontoon_beam:g}x{pontoon_height:g}_s{pontoon_spacing:g}_T{draft:g}"
     lid = lb.build(f"lid_{name}") if (lid and not lb.empty) else False   # fully submerged: no lid
     return make_body(b.build(name), lid=lid, rotation_center=rotation_center, water_depth=water_depth,
@@ -961,7 +780,7 @@ def swath(hull_length, hull_diameter, hull_spacing, draft, strut_length, strut_t
     -------
     capytaine.FloatingBody
     """
-    _positive(hull_length=hull_length, hull_diameter=hull_diameter, hull_spacing=hull_spacing, draft=draft,
+    check_lengths(hull_length=hull_length, hull_diameter=hull_diameter, hull_spacing=hull_spacing, draft=draft,
               strut_length=strut_length, strut_thickness=strut_thickness)
     R = hull_diameter / 2
     if not draft > hull_diameter:
@@ -1025,7 +844,7 @@ def swath(hull_length, hull_diameter, hull_spacing, draft, strut_length, strut_t
             end = np.empty((len(yw), len(zz), 3))
             end[..., 0], end[..., 1], end[..., 2] = x, yw[:, None], zz[None, :]
             b.add_grid(end, (sign, 0.0, 0.0))
-        _add_rect_plate(lb, xw, yw, 0.0)
+        add_rect_plate(lb, xw, yw, 0.0)
     name = f"swath_{hull_length:g}xD{hull_diameter:g}_s{hull_spacing:g}_T{draft:g}"
     lid = lb.build(f"lid_{name}") if lid else False
     return make_body(b.build(name), lid=lid, rotation_center=rotation_center, water_depth=water_depth,

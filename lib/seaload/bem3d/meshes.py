@@ -1,4 +1,4 @@
-"""Low-level mesh helpers of :mod:`seaload.bem3d`: structured quadrilateral patches.
+"""Mesh builders of :mod:`seaload.bem3d` (public: the shallow-draft plates and hybrid boxes use them too).
 
 Every hull of the workbook is assembled from a few structured patches (grids
 of nodes); each patch is oriented face by face against an *outward* hint so
@@ -13,8 +13,13 @@ import logging
 
 import numpy as np
 import capytaine as cpt
+from scipy.spatial import cKDTree
 
 LOG = logging.getLogger(__name__)
+
+__all__ = ["MeshBuilder", "n_panels", "grid_faces", "ring_nodes", "cosine_nodes", "max_edge_length", "open_box_mesh",
+           "check_lengths", "is_mirror_symmetric", "add_prism", "add_cylinder", "add_rect_plate", "add_disk_plate",
+           "add_triangle_plate"]
 
 
 def n_panels(length, panel_size, *, minimum=1, even=False):
@@ -196,3 +201,186 @@ def open_box_mesh(length, beam, draft, nx, ny, nz, cosine=True):
     outward = np.sum((mesh.faces_centers - [0, 0, -draft / 2]) * mesh.faces_normals, axis=1) > 0
     faces[~outward] = faces[~outward][:, ::-1]
     return cpt.Mesh(vertices=uniq, faces=faces)
+
+
+def check_lengths(**values):
+    """ValueError unless every ``name=value`` given is finite and > 0 (lengths, m)."""
+    for name, v in values.items():
+        if not (np.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be finite and > 0 m, got {v!r}")
+
+
+def is_mirror_symmetric(mesh, axis, tol):
+    """True if ``mesh`` (a Mesh) is mirror-symmetric in the plane ``x[axis] = 0``."""
+    c = mesh.faces_centers
+    m = c.copy()
+    m[:, axis] *= -1
+    dist, idx = cKDTree(c).query(m)
+    if np.any(dist > tol):
+        return False
+    n = mesh.faces_normals[idx].copy()
+    n[:, axis] *= -1
+    return bool(np.allclose(n, mesh.faces_normals, atol=1e-6)
+                and np.allclose(mesh.faces_areas[idx], mesh.faces_areas, rtol=1e-6))
+
+
+# --------------------------------------------------------------------------
+#  Geometry primitives
+# --------------------------------------------------------------------------
+
+def _z_levels(z0, z1, h, *, cut=0.0):
+    """Nodes from z0 to z1 (z0 < z1) with spacing <= h, including ``cut`` when inside.
+
+    Above the waterline a single row is kept: it is clipped away anyway.
+    """
+    if z1 <= z0:
+        raise ValueError("empty vertical range")
+    if z0 < cut < z1:
+        below = np.linspace(z0, cut, n_panels(cut - z0, h) + 1)
+        return np.concatenate([below, [z1]])
+    return np.linspace(z0, z1, n_panels(z1 - z0, h) + 1)
+
+
+def _section_profile(half_beam, z_bottom, bilge_radius, h):
+    """Lower half-section y >= 0: flat bottom from y = 0, then the bilge arc.
+
+    Returns the (y, z) nodes from (0, z_bottom) to (half_beam, z_bottom + r).
+    """
+    r = bilge_radius
+    flat = half_beam - r
+    pts = [(y, z_bottom) for y in np.linspace(0.0, flat, n_panels(flat, h) + 1)] if flat > 0 else [(0.0, z_bottom)]
+    if r > 0:
+        n_arc = n_panels(0.5 * np.pi * r, h, minimum=2)
+        a = np.linspace(-0.5 * np.pi, 0.0, n_arc + 1)[1:]
+        pts += [(flat + r * np.cos(t), z_bottom + r + r * np.sin(t)) for t in a]
+    return np.array(pts)
+
+
+def add_prism(builder, *, x0, x1, yc, half_beam, z_bottom, z_top, h, bilge_radius=0.0,
+               closed_top=False, top_builder=None):
+    """Box (x0..x1, yc +- half_beam, z_bottom..z_top) with optional rounded bilges.
+
+    The sides extend to ``z_top``; the top face is added only if
+    ``closed_top`` (by ``top_builder(builder, z_top)`` if given).
+    """
+    r = bilge_radius
+    low = _section_profile(half_beam, z_bottom, r, h)               # y >= 0, lower part
+    z_side = _z_levels(z_bottom + r, z_top, h)[1:]                   # vertical walls (first node is in `low`)
+    right = np.vstack([low, np.column_stack([np.full(len(z_side), half_beam), z_side])])
+    left = right[::-1].copy()
+    left[:, 0] *= -1
+    profile = np.vstack([left[:-1], right])                         # left[-1] == right[0] == (0, z_bottom)
+    profile[:, 0] += yc
+    xs = np.linspace(x0, x1, n_panels(x1 - x0, h, even=True) + 1)
+    nodes = np.empty((len(xs), len(profile), 3))
+    nodes[:, :, 0] = xs[:, None]
+    nodes[:, :, 1] = profile[None, :, 0]
+    nodes[:, :, 2] = profile[None, :, 1]
+    zmid = 0.5 * (z_bottom + z_top)
+
+    def outward_section(c):
+        v = c.copy()
+        v[:, 0] = 0.0
+        v[:, 1] -= yc
+        v[:, 2] -= zmid
+        return v
+    builder.add_grid(nodes, outward_section)
+
+    # End caps: a band under the bilge arcs, then a rectangle up to z_top.
+    y_low = np.concatenate([-low[:0:-1, 0], low[:, 0]]) + yc
+    z_low = np.concatenate([low[:0:-1, 1], low[:, 1]])
+    z_mid = z_bottom + r
+    for x, sign in ((x0, -1.0), (x1, 1.0)):
+        if r > 0:
+            nb = n_panels(r, h)
+            t = np.linspace(0.0, 1.0, nb + 1)
+            band = np.empty((len(y_low), nb + 1, 3))
+            band[:, :, 0] = x
+            band[:, :, 1] = y_low[:, None]
+            band[:, :, 2] = z_low[:, None] + t[None, :] * (z_mid - z_low[:, None])
+            builder.add_grid(band, (sign, 0.0, 0.0))
+        zz = _z_levels(z_mid, z_top, h)
+        rect = np.empty((len(y_low), len(zz), 3))
+        rect[:, :, 0] = x
+        rect[:, :, 1] = y_low[:, None]
+        rect[:, :, 2] = zz[None, :]
+        builder.add_grid(rect, (sign, 0.0, 0.0))
+    if closed_top:
+        if top_builder is not None:
+            top_builder(builder, z_top)
+        else:
+            ys = np.linspace(yc - half_beam, yc + half_beam, n_panels(2 * half_beam, h, even=True) + 1)
+            top = np.empty((len(xs), len(ys), 3))
+            top[:, :, 0] = xs[:, None]
+            top[:, :, 1] = ys[None, :]
+            top[:, :, 2] = z_top
+            builder.add_grid(top, (0.0, 0.0, 1.0))
+
+
+def add_cylinder(builder, p1, p2, radius, h, *, caps=True):
+    """Closed circular cylinder from ``p1`` to ``p2`` (any orientation), flat end caps."""
+    p1, p2 = np.asarray(p1, float), np.asarray(p2, float)
+    axis = p2 - p1
+    length = float(np.linalg.norm(axis))
+    if length <= 0:
+        raise ValueError("cylinder end points coincide")
+    e = axis / length
+    helper = np.array([0.0, 0.0, 1.0]) if abs(e[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    e1 = np.cross(e, helper)
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(e, e1)
+    nt = 4 * n_panels(0.5 * np.pi * radius, h, minimum=2)
+    theta = np.linspace(0.0, 2 * np.pi, nt + 1)
+    t = np.linspace(0.0, 1.0, n_panels(length, h) + 1)
+    ring = radius * (np.cos(theta)[:, None] * e1 + np.sin(theta)[:, None] * e2)
+    nodes = p1 + t[:, None, None] * axis + ring[None, :, :]
+
+    def radial(c):
+        d = c - p1
+        return d - (d @ e)[:, None] * e
+    builder.add_grid(nodes, radial)
+    if caps:
+        nr = n_panels(radius, h)
+        for p, sign in ((p1, -1.0), (p2, 1.0)):
+            rr = np.linspace(radius / nr, radius, nr)
+            disk = p + rr[:, None, None] * ring[None, :-1, :] / radius
+            builder.add_fan(p, disk[0], sign * e)
+            if nr > 1:
+                closed = np.concatenate([disk, disk[:, :1]], axis=1)
+                builder.add_grid(closed, sign * e)
+
+
+def add_rect_plate(builder, xs, ys, z, outward=(0.0, 0.0, -1.0)):
+    """Horizontal structured plate on the node lines ``xs`` x ``ys`` at height ``z``."""
+    plate = np.empty((len(xs), len(ys), 3))
+    plate[..., 0], plate[..., 1], plate[..., 2] = np.asarray(xs)[:, None], np.asarray(ys)[None, :], z
+    builder.add_grid(plate, outward)
+
+
+def add_disk_plate(builder, centre, ring, h, outward=(0.0, 0.0, -1.0)):
+    """Horizontal disk bounded by the closed polygon ``ring`` (n, 3): rings plus a central fan."""
+    centre = np.asarray(centre, float)
+    ring = np.asarray(ring, float)
+    radius = float(np.linalg.norm(ring[0] - centre))
+    nr = n_panels(radius, h)
+    t = np.linspace(1.0 / nr, 1.0, nr)
+    disk = centre + t[:, None, None] * (ring - centre)[None, :, :]
+    builder.add_fan(centre, disk[0], outward)
+    if nr > 1:
+        closed = np.concatenate([disk, disk[:, :1]], axis=1)
+        builder.add_grid(closed, outward)
+
+
+def add_triangle_plate(builder, xb, xa, half_base, z, h, outward):
+    """Isosceles triangle, base of half-width ``half_base`` at x = xb, apex (xa, 0), at height z."""
+    side = np.hypot(xa - xb, half_base)
+    xs = np.linspace(xb, xa, n_panels(side, h) + 1)          # the inclined edges are the longest
+    half = half_base * (xa - xs) / (xa - xb)
+    for i in range(len(xs) - 1):
+        ny = n_panels(2 * half[i], h, even=True)
+        t = np.linspace(-1.0, 1.0, ny + 1)
+        col = np.empty((2, ny + 1, 3))
+        col[0, :, 0], col[1, :, 0] = xs[i], xs[i + 1]
+        col[0, :, 1], col[1, :, 1] = half[i] * t, half[i + 1] * t
+        col[:, :, 2] = z
+        builder.add_grid(col, outward)

@@ -32,7 +32,6 @@ wavelength < 8 panel radii, i.e. about 5.7 square-panel edges).
 
 import contextlib
 import logging
-import math
 import warnings
 from importlib import import_module
 
@@ -40,8 +39,8 @@ import numpy as np
 import capytaine as cpt
 
 from ..constants import DEFAULTS
-from ..waves import check_omega, check_water_depth, wavenumber
-from ._mesh import max_edge_length
+from ..waves import angular_frequency, check_omega, check_water_depth, check_wave_direction, wavenumber
+from .meshes import max_edge_length
 from .bodies import ResolutionWarning, check_body, max_panel_size
 from .engine import ReflectionEngine
 from .green import KD_SWITCH, FiniteDepthGreenFunction, MIN_KD_FINITE_DEPTH
@@ -124,16 +123,6 @@ def make_solver(method=DEFAULT_METHOD, *, body=None, water_depth=np.inf):
                          method=method)
 
 
-def _check_wave_direction(wave_direction):
-    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    if beta.ndim != 1 or beta.size == 0 or not np.all(np.isfinite(beta)):
-        raise ValueError(f"wave_direction must be finite (rad), got {wave_direction!r}")
-    if np.any(np.abs(beta) > 2 * np.pi + 1e-12):
-        raise ValueError(f"|wave_direction| > 2 pi: {beta.tolist()} -- wave_direction is in radians "
-                         "(degrees given by mistake? use np.radians)")
-    return beta
-
-
 #: Smallest k d solved in finite depth: the validated range of the finite-depth Green function
 #: (:data:`seaload.bem3d.green.MIN_KD_FINITE_DEPTH`; tests/test_bem3d_green.py).  Capytaine 3.0's own
 #: Delhommeau finite-depth Green function, used before, was erratic below k d ~ 0.13.
@@ -175,11 +164,11 @@ def _draft(body):
     return -float(body.mesh.merged().vertices[:, 2].min())
 
 
-def _check_inputs(body, omega, wave_direction, water_depth, rho, g):
+def check_solve_inputs(body, omega, wave_direction, water_depth, rho, g):
     omega = np.atleast_1d(check_omega(omega))
     if omega.ndim != 1 or omega.size == 0:
         raise ValueError(f"omega must be a scalar or a non-empty 1-D array (rad/s), got {omega!r}")
-    beta = _check_wave_direction(wave_direction)
+    beta = check_wave_direction(wave_direction)
     water_depth = float(check_water_depth(water_depth))
     for name, v in (("rho", rho), ("g", g)):
         if not (np.isfinite(v) and v > 0):
@@ -284,7 +273,7 @@ def warn_resolution(body, omega, water_depth, g):
                           ResolutionWarning, stacklevel=3)
     lam_min = 2 * np.pi / float(wavenumber(float(omega.max()), water_depth, g=g))
     if lam_min < MIN_PANELS_PER_WAVELENGTH * h:
-        omega_lim = _omega_for_wavelength(MIN_PANELS_PER_WAVELENGTH * h, water_depth, g)
+        omega_lim = float(angular_frequency(2 * np.pi / (MIN_PANELS_PER_WAVELENGTH * h), water_depth, g))
         msg = (f"shortest wavelength {lam_min:.4g} m (omega = {omega.max():.4g} rad/s) is below "
                f"{MIN_PANELS_PER_WAVELENGTH:g} x the largest panel edge {h:.4g} m of {body.name}; "
                f"results are unreliable above omega = {omega_lim:.4g} rad/s: refine the mesh "
@@ -292,12 +281,7 @@ def warn_resolution(body, omega, water_depth, g):
         warnings.warn(msg, ResolutionWarning, stacklevel=3)
 
 
-def _omega_for_wavelength(lam, water_depth, g):
-    k = 2 * np.pi / lam
-    return math.sqrt(g * k * (math.tanh(k * water_depth) if np.isfinite(water_depth) else 1.0))
-
-
-def _plain_attrs(attrs):
+def plain_attrs(attrs):
     """Keep attrs netCDF can store: str, int, float (bool -> int); drop None and wall-clock ones."""
     out = {}
     for key, value in attrs.items():
@@ -382,7 +366,7 @@ def solve_body(body, omega, wave_direction=0.0, *, water_depth=np.inf, rho=DEFAU
     Ancellin, M. & Dias, F. (2019) Capytaine: a Python-based linear potential
     flow solver. J. Open Source Softw. 4(36), 1341.
     """
-    omega, beta, water_depth = _check_inputs(body, omega, wave_direction, water_depth, rho, g)
+    omega, beta, water_depth = check_solve_inputs(body, omega, wave_direction, water_depth, rho, g)
     warn_resolution(body, omega, water_depth, g)
     solver = make_solver(method, body=body, water_depth=water_depth)
     env = dict(water_depth=water_depth, rho=float(rho), g=float(g))
@@ -400,7 +384,7 @@ def solve_body(body, omega, wave_direction=0.0, *, water_depth=np.inf, rho=DEFAU
     if failed:
         raise RuntimeError(f"{len(failed)} Capytaine problem(s) failed, first: {failed[0].exception!r}")
     ds = cpt.assemble_dataset(results, hydrostatics=body.center_of_mass is not None)
-    attrs = _plain_attrs({**ds.attrs, **solver.exportable_settings})
+    attrs = plain_attrs({**ds.attrs, **solver.exportable_settings})
     attrs["capytaine_method"] = attrs.pop("method")
     from .. import __version__
     nb_lid = 0 if body.lid_mesh is None else int(body.lid_mesh.nb_faces)
@@ -424,5 +408,5 @@ def solve_body(body, omega, wave_direction=0.0, *, water_depth=np.inf, rho=DEFAU
     if parameters:
         provenance.update(parameters)
     ds = _finalize(ds, provenance)
-    ds.attrs = _plain_attrs(ds.attrs)
+    ds.attrs = plain_attrs(ds.attrs)
     return (ds, results) if return_results else ds

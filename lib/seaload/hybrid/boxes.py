@@ -6,8 +6,7 @@ import numpy as np
 
 from ..constants import DEFAULTS
 from ..bem3d import box_barge, make_body
-from ..bem3d.bodies import _add_prism, _positive
-from ..bem3d._mesh import MeshBuilder
+from ..bem3d.meshes import MeshBuilder, add_prism, check_lengths
 from .split import strip_edges
 from .solve import hybrid_solve
 
@@ -42,9 +41,9 @@ def submerged_box(length, beam, height, submergence, *, panel_size, rotation_cen
     capytaine.FloatingBody
         Closed hull, no lid, six rigid-body dofs.
     """
-    _positive(length=length, beam=beam, height=height, submergence=submergence, panel_size=panel_size)
+    check_lengths(length=length, beam=beam, height=height, submergence=submergence, panel_size=panel_size)
     b = MeshBuilder()
-    _add_prism(b, x0=-length / 2, x1=length / 2, yc=0.0, half_beam=beam / 2, z_bottom=-submergence - height,
+    add_prism(b, x0=-length / 2, x1=length / 2, yc=0.0, half_beam=beam / 2, z_bottom=-submergence - height,
                z_top=-submergence, h=panel_size, closed_top=True)
     name = f"pontoon_{length:g}x{beam:g}x{height:g}_H{submergence:g}"
     return make_body(b.build(name), lid=False, rotation_center=rotation_center, water_depth=water_depth,

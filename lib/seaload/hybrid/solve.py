@@ -65,8 +65,8 @@ import capytaine as cpt
 import xarray as xr
 
 from ..constants import DEFAULTS
-from ..bem3d.solve import make_solver, _check_inputs, _plain_attrs
-from ..bem3d.bodies import _is_mirror_symmetric
+from ..bem3d.meshes import is_mirror_symmetric
+from ..bem3d.solve import check_solve_inputs, make_solver, plain_attrs
 from .split import split_midbody
 
 LOG = logging.getLogger(__name__)
@@ -172,7 +172,7 @@ def mirror_permutation(mesh, *, tol=1e-7):
     the symmetric/antisymmetric split below needs the panels in pairs.
     """
     scale = max(1.0, float(np.ptp(mesh.vertices, axis=0).max()))
-    if not _is_mirror_symmetric(mesh, 1, tol * scale):      # centres, normals and areas (bem3d's check)
+    if not is_mirror_symmetric(mesh, 1, tol * scale):      # centres, normals and areas (bem3d's check)
         return None
     c = mesh.faces_centers
     idx = cKDTree(c).query(c * np.array([1.0, -1.0, 1.0]))[1]
@@ -394,7 +394,7 @@ def hybrid_solve(body, omega, wave_direction=0.0, *, x_ends, order=2, water_dept
     """
     order = _check_order(order)
     body = _plain_body(body)
-    omega, beta, water_depth = _check_inputs(body, omega, wave_direction, water_depth, rho, g)
+    omega, beta, water_depth = check_solve_inputs(body, omega, wave_direction, water_depth, rho, g)
     try:
         x_s, x_b = (float(v) for v in x_ends)
     except (TypeError, ValueError):
@@ -429,7 +429,7 @@ def hybrid_solve(body, omega, wave_direction=0.0, *, x_ends, order=2, water_dept
     ds["excitation_force_haskind"] = ds["Froude_Krylov_force"] + hk.transpose(*ds["Froude_Krylov_force"].dims)
     from .. import __version__
     from ..io import finalize_dataset
-    ds.attrs = _plain_attrs(ds.attrs)
+    ds.attrs = plain_attrs(ds.attrs)
     ds.attrs.update(
         seaload_version=__version__, capytaine_version=cpt.__version__, body_name=str(body.name),
         nb_unknowns=system.nb_unknowns, nb_unknowns_full_3d=int(split.nb_panels),
@@ -444,5 +444,5 @@ def hybrid_solve(body, omega, wave_direction=0.0, *, x_ends, order=2, water_dept
     if parameters:
         provenance.update(parameters)
     ds = finalize_dataset(ds, parameters=provenance, method="hybrid_3d_strip")
-    ds.attrs = _plain_attrs(ds.attrs)
+    ds.attrs = plain_attrs(ds.attrs)
     return ds

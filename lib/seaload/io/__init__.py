@@ -2,6 +2,6 @@
 
 from .attributes import VARIABLE_ATTRS, attrs_for
 from .datasets import (CONVENTIONS, PROVENANCE_ATTRS, canonical_json, combined_provenance, finalize_dataset, load_dataset,
-                       save_dataset)
+                       save_dataset, stack_cases)
 from .cache import cached, cache_key
 from .capytaine import from_capytaine, merge_with_capytaine

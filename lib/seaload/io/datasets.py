@@ -151,6 +151,24 @@ def combined_provenance(parts):
     return parameters, " + ".join(methods) if methods else None
 
 
+def stack_cases(studies):
+    """Stack ``{case name: study dataset}`` along a ``case`` dimension (outer join: missing values are NaN).
+
+    The parts' own attrs are dropped (with them any machine-dependent timing); each case's ``parameters`` and
+    ``method`` are kept as ``{case: parameters}`` (:func:`combined_provenance`), and the parts' ``abscissa``
+    attrs as ``abscissae``.
+    """
+    names = list(studies)
+    ds = xr.concat([studies[n].drop_attrs(deep=False) for n in names], dim="case", join="outer", coords="different", compat="equals")
+    ds = ds.assign_coords(case=names)
+    ds["case"].attrs = {"long_name": "Case"}
+    abscissae = {n: studies[n].attrs["abscissa"] for n in names if "abscissa" in studies[n].attrs}
+    if abscissae:
+        ds.attrs["abscissae"] = str(abscissae)
+    parameters, method = combined_provenance(studies)
+    return finalize_dataset(ds, parameters=parameters, method=method)
+
+
 def _netcdf_attrs(attrs):
     """Attrs that netCDF can store: str, int, float (bool -> int, others -> canonical JSON)."""
     out = {}

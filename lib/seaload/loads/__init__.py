@@ -2,12 +2,10 @@
 
 :mod:`.sectional3d` integrates Capytaine's per-panel pressures over the part of
 the hull on one side of a cut plane (Mathisen & Carlsen 1982, eqs. 3-5;
-Kokkinowrachos & Bardis 1983, Figs. 6, 12-14); :mod:`.mass_distribution`
-gives the inertia of that part.  (``strip.py`` is reserved for the strip-theory
-sectional loads.)
+Kokkinowrachos & Bardis 1983, Figs. 6, 12-14); :class:`seaload.motions.MassDistribution`
+gives the inertia of that part.  :mod:`.strip` holds the strip-theory sectional loads.
 """
 
-from .mass_distribution import MassDistribution, PointMass, SegmentMass, inertia_matrix_6x6
 from .sectional3d import (
     LOADS,
     Cut,
@@ -20,10 +18,6 @@ from .sectional3d import (
 )
 
 __all__ = [
-    "MassDistribution",
-    "PointMass",
-    "SegmentMass",
-    "inertia_matrix_6x6",
     "LOADS",
     "Cut",
     "split_mesh",

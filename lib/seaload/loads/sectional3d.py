@@ -44,8 +44,8 @@ import xarray as xr
 from ..bem3d.bodies import check_body
 from ..bem3d.solve import check_kd, check_memory, make_solver, quiet_loggers, warn_resolution
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ._faces import face_second_moments, skew
-from .mass_distribution import MassDistribution, inertia_matrix_6x6
+from ..motions.faces import face_second_moments, skew
+from ..motions.mass_distribution import MassDistribution, inertia_matrix_6x6
 
 LOG = logging.getLogger(__name__)
 
@@ -576,7 +576,7 @@ def internal_load_components(pressures, rao, mass_distribution, cut, *, side="+"
     with S_P the mean wetted faces of P, zeta(X) = xi_3 + theta_x (y - c_y)
     - theta_y (x - c_x) the vertical displacement of each face point,
     M_P the generalised 6x6 inertia of P (moments about O, motions about c,
-    :func:`~seaload.loads.mass_distribution.inertia_matrix_6x6`) and
+    :func:`~seaload.motions.mass_distribution.inertia_matrix_6x6`) and
     W_P xi = m_P g theta x e_z the first-order change of the weight of P in
     body axes, acting at G_P.  Because the pressure is integrated with the
     body-fixed normals, -∫ (-rho g zeta) n dS already contains the rotation

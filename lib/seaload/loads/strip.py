@@ -19,7 +19,7 @@ hydrodynamic forces of P from strip theory instead of panel pressures:
   theorem from the volume of P (closed surface) minus its waterplane and its
   cut face -- the same quantity the 3D loads integrate panel by panel;
 * W_P xi, M_P: the weight of P in body axes and its inertia, from a
-  :class:`~seaload.loads.mass_distribution.MassDistribution`, as in 3D.
+  :class:`~seaload.motions.mass_distribution.MassDistribution`, as in 3D.
 
 Output names, axes and signs are those of
 :func:`seaload.loads.sectional3d.internal_load_components` (``load`` = Fx, Fy,
@@ -44,8 +44,8 @@ from ..motions import translation_matrix
 from ..strip.hull import Strip, StripHull
 from ..strip.sectional import section_moments
 from ..strip.theory import END_FACE_MAP, axial_added_mass_coefficient, strip_integration
-from ._faces import skew
-from .mass_distribution import MassDistribution, inertia_matrix_6x6
+from ..motions.faces import skew
+from ..motions.mass_distribution import MassDistribution, inertia_matrix_6x6
 from .sectional3d import (
     LOAD_NAMES_X_CUT,
     LOAD_NAMES_Y_CUT,

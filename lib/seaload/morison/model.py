@@ -57,7 +57,7 @@ import xarray as xr
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
 from ..io import finalize_dataset
-from ..loads._faces import skew
+from ..motions.faces import skew
 from ..motions import hydrostatic_stiffness, inertia_matrix, rao as solve_rao
 from ..waves import (airy_waves_potential, airy_waves_pressure, airy_waves_velocity, check_omega,
                      check_water_depth, wavenumber)

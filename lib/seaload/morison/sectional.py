@@ -10,7 +10,7 @@ is, in body-fixed axes and with the sign convention of
 
 with F, A, B the Morison terms of the segments of P (moments about the
 moment point O, motions about the model's reference point c), M_P the
-generalised inertia of P (:func:`seaload.loads.inertia_matrix_6x6`) and H_P
+generalised inertia of P (:func:`seaload.motions.inertia_matrix_6x6`) and H_P
 the first-order hydrostatic-plus-weight load of P in body axes:
 
     force  = -rho g (∫_WP ζ dA) e_z + (m_P - rho V_P) g (θ x e_z)
@@ -32,8 +32,9 @@ import numpy as np
 import xarray as xr
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..loads import LOADS, Cut, MassDistribution, inertia_matrix_6x6
-from ..loads._faces import skew
+from ..loads import LOADS, Cut
+from ..motions import MassDistribution, inertia_matrix_6x6
+from ..motions.faces import skew
 from ..waves import airy_waves_velocity, check_omega, wavenumber
 from .model import _assemble, _relative_ustar, model_arrays
 
@@ -121,7 +122,7 @@ def sectional_loads(elements, rao, mass_distribution, *, cut=Cut("y", 0.0), side
         Motions on (omega, wave_direction, radiating_dof) about
         ``reference_point``, m/m and rad/m (e.g. :func:`seaload.motions.rao` of
         :func:`morison_model` with the inertia of ``mass_distribution``).
-    mass_distribution : seaload.loads.MassDistribution
+    mass_distribution : seaload.motions.MassDistribution
     cut : Cut, default Cut("y", 0)
         The centreline plane by default.
     side : "+" or "-"
@@ -142,7 +143,7 @@ def sectional_loads(elements, rao, mass_distribution, *, cut=Cut("y", 0.0), side
         Mx, My, Mz (N m/m) per unit wave amplitude, body axes.
     """
     if not isinstance(mass_distribution, MassDistribution):
-        raise ValueError("mass_distribution must be a seaload.loads.MassDistribution")
+        raise ValueError("mass_distribution must be a seaload.motions.MassDistribution")
     if not isinstance(cut, Cut):
         cut = Cut(*cut)
     if side not in ("+", "-"):

@@ -7,8 +7,8 @@ from (``seeds/<file>`` line numbers of the OCR text in ``/work/shared/seeds``) a
 ``note`` wherever the OCR is garbled or the reading ambiguous.  Geometry inputs the
 notebooks take verbatim (lengths, draughts, depths) are not listed: they are equal
 by construction and cited where they are used (``seaload.structures.data``,
-``seaload.bem3d.studies.PAPER_D``, ...).  Paper B's Table 2 lives with its workflow
-(:data:`seaload.structures.compare.PAPER_B_T2`).
+``seaload.papers.d.barge.PAPER_D``, ...).  Paper B's Table 2 lives with its workflow
+(:data:`seaload.papers.b.semisub.PAPER_B_T2`).
 
 A notebook builds ``ours`` from its own results and shows
 ``compare_stated(stated("A-F5", "A-F6"), ours)``; :func:`compact` prints the table
@@ -16,7 +16,7 @@ rounded for the ``NBVAL_CHECK_OUTPUT`` cells.
 
 Example::
 
-    from seaload.papers_numbers import compact, compare_stated, stated
+    from seaload.papers.stated import compact, compare_stated, stated
     table = compare_stated(stated("C-F12"), {"C-F12 sway peak": {"improved strip": 0.615, "3D": 0.618}})
     print(compact(table))   # C-F12 sway peak (improved strip): paper 0.64, ours 0.615  -4 % ...
 """

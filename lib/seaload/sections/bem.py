@@ -450,7 +450,7 @@ def _cached_section(hulls, water_depth, irregular_frequency_removal, lid_panels=
     return sec
 
 
-def _panel_gauss(section, n=6):
+def panel_gauss_points(section, n=6):
     x, w = np.polynomial.legendre.leggauss(n)
     t = 0.5 * (x + 1)
     s = section.body
@@ -550,7 +550,7 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
     beta = np.pi / 2
     vel0 = airy_waves_velocity(0.0, mid[:, 0], mid[:, 1], omega, beta, d, g)
     dphi0_dn = vel0[:, 1] * nrm[:, 0] + vel0[:, 2] * nrm[:, 1]
-    q, wl = _panel_gauss(section)
+    q, wl = panel_gauss_points(section)
     phi0_q = airy_waves_potential(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
     vel0_q = airy_waves_velocity(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
     dphi0_dn_q = vel0_q[..., 1] * nrm[:, 0:1] + vel0_q[..., 2] * nrm[:, 1:2]

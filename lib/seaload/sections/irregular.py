@@ -73,7 +73,7 @@ __all__ = [
     "interior_eigenfrequencies",
     "irregular_frequencies",
     "equivalent_rectangle_estimate",
-    "paper_alpha",
+    "equivalent_rectangle_exponent",
     "rectangle_eigenfrequencies",
     "triangle_eigenfrequencies",
     "is_submerged",
@@ -668,7 +668,7 @@ def triangle_eigenfrequencies(draft: float, n: int = 3, *, g: float = _G_DEFAULT
     return omega, tuple(o[1] for o in out)
 
 
-def paper_alpha(m: int) -> float:
+def equivalent_rectangle_exponent(m: int) -> float:
     r"""Correction exponent of paper A's eq. 24, :math:`\alpha_m = (1 + \ln m)/8`.
 
     The OCR of paper A reads "α = (1+nm)/8"; ``(1 + ln m)/8`` is the reading
@@ -723,7 +723,7 @@ def equivalent_rectangle_estimate(hull, n: int = 1, alpha: float | None = None, 
     with A the section (immersed) area, :math:`B_s` the waterline beam and
     :math:`h_s` the draft measured at the mid-point of the beam.  For a true
     rectangle (C = 1) it is exact.  The correction exponent is
-    :func:`paper_alpha`, :math:`\alpha_m = (1 + \ln m)/8` (reconstructed from
+    :func:`equivalent_rectangle_exponent`, :math:`\alpha_m = (1 + \ln m)/8` (reconstructed from
     the OCR "(1+nm)/8", see there).
 
     Parameters
@@ -752,7 +752,7 @@ def equivalent_rectangle_estimate(hull, n: int = 1, alpha: float | None = None, 
     c = area / (b_s * h_s)
     m = np.arange(1, int(n) + 1)
     if alpha is None:
-        a = np.array([paper_alpha(mm) for mm in m])
+        a = np.array([equivalent_rectangle_exponent(mm) for mm in m])
     else:
         a = np.full(m.shape, float(alpha))
     b_e = c**a * b_s

@@ -37,7 +37,7 @@ import numpy as np
 
 from ..constants import DEFAULTS
 from ..waves import airy_waves_potential, airy_waves_velocity
-from .bem import _cached_section, _check_positive, _panel_gauss, _radiation_and_diffraction, _solve, rigid_body_normals
+from .bem import _cached_section, _check_positive, panel_gauss_points, _radiation_and_diffraction, _solve, rigid_body_normals
 from .geometry import check_panelling
 
 SPLITS = ("even", "integrand", "opposed", "one_pontoon")
@@ -113,7 +113,7 @@ def incident_on_contour(section, omega, wave_direction, *, g=DEFAULTS["g"], refe
     beta = _check_heading(wave_direction)
     d = section.water_depth
     nrm = section.normals[section.body]
-    q, wl = _panel_gauss(section)
+    q, wl = panel_gauss_points(section)
     yr, zr = reference_point
     phi0 = airy_waves_potential(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
     vel = airy_waves_velocity(0.0, q[..., 0], q[..., 1], omega, beta, d, g)

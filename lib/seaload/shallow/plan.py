@@ -19,12 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bem3d._mesh import MeshBuilder, n_panels
-from ..bem3d.bodies import _add_disk_plate, _add_rect_plate, _add_triangle_plate, _positive
+from ..bem3d.meshes import MeshBuilder, add_disk_plate, add_rect_plate, add_triangle_plate, check_lengths, n_panels
 
 LOG = logging.getLogger(__name__)
 
-__all__ = ["Polygon", "PlanForm", "rectangle", "triangle", "twin_pontoons", "polygon"]
+__all__ = ["Polygon", "PlanForm", "plan_rectangle", "plan_triangle", "twin_pontoons", "polygon"]
 
 _DOWN = (0.0, 0.0, -1.0)  # normal of S_0 out of the body, into the fluid below
 
@@ -146,24 +145,24 @@ class PlanForm:
         -------
         capytaine.Mesh
         """
-        _positive(panel_size=panel_size)
+        check_lengths(panel_size=panel_size)
         h = float(panel_size)
         b = MeshBuilder()
         for p in self.polygons:
             if p.kind == "rectangle":
                 x0, x1, y0, y1 = p.params
-                _add_rect_plate(b, np.linspace(x0, x1, n_panels(x1 - x0, h, even=True) + 1),
+                add_rect_plate(b, np.linspace(x0, x1, n_panels(x1 - x0, h, even=True) + 1),
                                 np.linspace(y0, y1, n_panels(y1 - y0, h, even=True) + 1), 0.0, _DOWN)
             elif p.kind == "triangle":
                 xb, xa, half_base, yc = p.params
                 sub = MeshBuilder()
-                _add_triangle_plate(sub, xb, xa, half_base, 0.0, h, _DOWN)
+                add_triangle_plate(sub, xb, xa, half_base, 0.0, h, _DOWN)
                 m = sub.build()
                 b.add(m.vertices + np.array([0.0, yc, 0.0]), m.faces, _DOWN)
             else:
                 ring = _refine_ring(p.vertices, h)
                 c = _centroid(p.vertices)
-                _add_disk_plate(b, (c[0], c[1], 0.0), np.column_stack([ring, np.zeros(len(ring))]), h, _DOWN)
+                add_disk_plate(b, (c[0], c[1], 0.0), np.column_stack([ring, np.zeros(len(ring))]), h, _DOWN)
         return b.build(f"S0_{self.name}_h{h:g}")
 
 
@@ -203,22 +202,22 @@ def _subdivide(tri, m):
 
 # ------------------------------------------------------------------ constructors
 
-def rectangle(length, beam, *, center=(0.0, 0.0), name=None):
+def plan_rectangle(length, beam, *, center=(0.0, 0.0), name=None):
     """Rectangular plan ``length`` (along x) x ``beam`` (along y), m, centred on ``center``."""
-    _positive(length=length, beam=beam)
+    check_lengths(length=length, beam=beam)
     cx, cy = map(float, center)
     x0, x1, y0, y1 = cx - length / 2, cx + length / 2, cy - beam / 2, cy + beam / 2
     poly = Polygon(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]), "rectangle", (x0, x1, y0, y1))
     return PlanForm([poly], name=name or f"rect_{length:g}x{beam:g}")
 
 
-def triangle(length=108.0, beam=124.6, *, name=None):
+def plan_triangle(length=108.0, beam=124.6, *, name=None):
     """Isosceles triangular plan: base ``beam`` at x = -length/3, apex at x = 2 length/3 (centroid at the origin).
 
     The same geometry as :func:`seaload.bem3d.triangular_deck`; the defaults
     are paper A's jack-up deck (equilateral, side 124.6 m; CASES.md A-F3).
     """
-    _positive(length=length, beam=beam)
+    check_lengths(length=length, beam=beam)
     xb, xa = -length / 3, 2 * length / 3
     poly = Polygon(np.array([[xb, -beam / 2], [xa, 0.0], [xb, beam / 2]]), "triangle", (xb, xa, beam / 2, 0.0))
     return PlanForm([poly], name=name or f"tri_{length:g}x{beam:g}")
@@ -230,10 +229,10 @@ def twin_pontoons(length, beam, spacing, *, name=None):
     The waterplane of :func:`seaload.bem3d.semi_submersible` at transit
     draught (pontoons piercing the surface, columns dry).
     """
-    _positive(length=length, beam=beam, spacing=spacing)
+    check_lengths(length=length, beam=beam, spacing=spacing)
     if not spacing > beam:
         raise ValueError(f"spacing {spacing:g} m must exceed the pontoon beam {beam:g} m (pontoons would overlap)")
-    polys = [rectangle(length, beam, center=(0.0, s * spacing / 2)).polygons[0] for s in (-1, 1)]
+    polys = [plan_rectangle(length, beam, center=(0.0, s * spacing / 2)).polygons[0] for s in (-1, 1)]
     return PlanForm(polys, name=name or f"twin_{length:g}x{beam:g}_s{spacing:g}")
 
 

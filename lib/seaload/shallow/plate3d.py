@@ -47,12 +47,12 @@ from threadpoolctl import threadpool_limits
 
 import capytaine as cpt
 
-from ..bem3d._mesh import max_edge_length
-from ..bem3d.solve import GREEN_FUNCTION_SETTINGS, _check_wave_direction
+from ..bem3d.meshes import max_edge_length
+from ..bem3d.solve import GREEN_FUNCTION_SETTINGS
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
 from ..io import finalize_dataset
 from ..motions import MassModel, hydrostatic_stiffness, inertia_matrix, rao
-from ..waves import airy_waves_velocity, check_omega, check_water_depth, wavenumber
+from ..waves import airy_waves_velocity, check_omega, check_water_depth, check_wave_direction, wavenumber
 from .froude_krylov import prism_froude_krylov
 from .plan import PlanForm
 
@@ -330,7 +330,7 @@ def shallow_draft_3d(plan, draft, omega, wave_direction=0.0, *, water_depth=np.i
     Parameters
     ----------
     plan : seaload.shallow.PlanForm
-        Waterplane (= S_0): :func:`rectangle`, :func:`triangle`, :func:`twin_pontoons`, :func:`polygon`.
+        Waterplane (= S_0): :func:`plan_rectangle`, :func:`plan_triangle`, :func:`twin_pontoons`, :func:`polygon`.
     draft : float
         h, m (used by the Froude-Krylov forces and hydrostatics only).
     omega : float or array_like
@@ -374,7 +374,7 @@ def shallow_draft_3d(plan, draft, omega, wave_direction=0.0, *, water_depth=np.i
     if not isinstance(plan, PlanForm):
         raise ValueError("plan must be a seaload.shallow.PlanForm (rectangle, triangle, twin_pontoons, polygon)")
     omega, water_depth = _check_common(draft, omega, water_depth, rho, g)
-    beta = _check_wave_direction(wave_direction)
+    beta = check_wave_direction(wave_direction)
     c = _check_reference_point(reference_point)
     if panel_size is None:
         panel_size = _default_panel_size(plan, omega.max(), water_depth, g)

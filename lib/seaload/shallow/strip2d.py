@@ -33,10 +33,9 @@ from ..constants import DEFAULTS
 from ..io import finalize_dataset
 from ..sections import green
 from ..sections.solve import BEAM_SEAS, DOFS_2D
-from ..waves import airy_waves_velocity, wavenumber
-from ..bem3d.solve import _check_wave_direction
+from ..waves import airy_waves_velocity, check_wave_direction, wavenumber
 from .froude_krylov import _gauss_nodes, depth_integrals, fk_from_integrals, prism_froude_krylov
-from .plan import rectangle
+from .plan import plan_rectangle
 from .plate3d import _assemble, _check_common, _check_reference_point, _hydrostatics
 
 LOG = logging.getLogger(__name__)
@@ -203,7 +202,7 @@ def shallow_draft_strip(length, beam, draft, omega, wave_direction=0.0, *, water
         if not (np.isfinite(v) and v > 0):
             raise ValueError(f"{name} must be finite and > 0 m, got {v!r}")
     omega, water_depth = _check_common(draft, omega, water_depth, rho, g)
-    beta = _check_wave_direction(wave_direction)
+    beta = check_wave_direction(wave_direction)
     c = _check_reference_point(reference_point)
     if length / beam <= 3:
         LOG.warning("shallow_draft_strip: L/B = %.3g <= 3, outside the range of the 2D theory", length / beam)
@@ -222,9 +221,9 @@ def shallow_draft_strip(length, beam, draft, omega, wave_direction=0.0, *, water
         for j, bb in enumerate(beta):
             e = wx * np.exp(1j * k * np.cos(bb) * xs)
             dif[i, j] = _C0 @ f[j] * e.sum() + _C1 @ f[j] * (e @ (xs - xr_))
-    fk = prism_froude_krylov(rectangle(length, beam), draft, omega, beta, water_depth=water_depth, rho=rho, g=g,
+    fk = prism_froude_krylov(plan_rectangle(length, beam), draft, omega, beta, water_depth=water_depth, rho=rho, g=g,
                              reference_point=c)
-    hs = _hydrostatics(rectangle(length, beam), draft, mass_model, c, rho, g)
+    hs = _hydrostatics(plan_rectangle(length, beam), draft, mass_model, c, rho, g)
     params = {"solver": "seaload.shallow.shallow_draft_strip", "length": float(length), "beam": float(beam),
               "draft": float(draft), "n_panels": int(n_panels), "water_depth": water_depth, "rho": float(rho),
               "g": float(g), "reference_point": c.tolist()}

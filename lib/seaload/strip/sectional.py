@@ -38,7 +38,7 @@ import xarray as xr
 from ..constants import DEFAULTS
 from ..io import finalize_dataset
 from ..sections import bem
-from ..sections.bem import _panel_gauss
+from ..sections.bem import panel_gauss_points
 from ..sections.geometry import check_panelling
 from ..waves import airy_waves_potential, airy_waves_velocity, check_omega, check_water_depth, wavenumber
 from .hull import StripHull
@@ -131,7 +131,7 @@ def _one_section(section, omega, beta, depth, rho, g, yr, zr, removal, k_max):
     ps = bem.PanelSection(section.contours(np.max(omega), depth), depth, irregular_frequency_removal=removal)
     if not section.auto_panelled:  # warn once per section here; the per-frequency solves below skip the check
         check_panelling(ps.hulls, float(np.max(omega)), depth, g=g, name=section.name or "section", stacklevel=3)
-    q, wl = _panel_gauss(ps)
+    q, wl = panel_gauss_points(ps)
     body = ps.body
     nrm = ps.normals[body]
     nq = _generalised_normals(q, nrm, yr, zr)

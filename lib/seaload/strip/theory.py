@@ -38,7 +38,7 @@ from scipy.special import spherical_jn
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
 from ..io import finalize_dataset
-from ..motions import MassModel, hydrostatic_stiffness, inertia_matrix
+from ..motions import MassDistribution, MassModel, hydrostatic_stiffness, inertia_matrix
 from .hull import StripHull
 from .sectional import sectional_coefficients
 
@@ -229,13 +229,11 @@ def _rotation_center(ds):
 
 def _check_mass(mass):
     """(MassModel, inertia matrix DataArray about a point -> callable) from a MassModel or MassDistribution."""
-    from ..loads.mass_distribution import MassDistribution
-
     if mass is None or isinstance(mass, MassModel):
         return mass, None
     if isinstance(mass, MassDistribution):
         return mass.mass_model(), mass
-    raise ValueError("mass must be a seaload.motions.MassModel or seaload.loads.MassDistribution, "
+    raise ValueError("mass must be a seaload.motions.MassModel or seaload.motions.MassDistribution, "
                      f"got {type(mass).__name__}")
 
 

@@ -7,10 +7,10 @@ conversions from the papers' axes in :mod:`.headings`.
 """
 
 from .data import STRUCTURE_DATA, table_rows
-from .headings import PAPERS, paper_heading_to_wave_direction, paper_motion_sign, wave_direction_to_paper_heading
+from .headings import PAPERS, heading_to_wave_direction, motion_sign, wave_direction_to_heading
 from .models import STRUCTURES, SemiSubmersible, Structure, Swath, structure
 
 __all__ = [
-    "STRUCTURE_DATA", "table_rows", "PAPERS", "paper_heading_to_wave_direction", "paper_motion_sign",
-    "wave_direction_to_paper_heading", "STRUCTURES", "SemiSubmersible", "Structure", "Swath", "structure",
+    "STRUCTURE_DATA", "table_rows", "PAPERS", "heading_to_wave_direction", "motion_sign",
+    "wave_direction_to_heading", "STRUCTURES", "SemiSubmersible", "Structure", "Swath", "structure",
 ]

@@ -46,7 +46,7 @@ rotation centre (0, 0, 0) (waterplane centre).  No viscous or mooring
 damping is added (paper B neither, apart from Morison drag).
 
 Conventions: Capytaine's axes, dofs and ``wave_direction`` (convert the papers'
-headings with :func:`seaload.structures.paper_heading_to_wave_direction`),
+headings with :func:`seaload.structures.heading_to_wave_direction`),
 e^{-i omega t}, per unit wave amplitude.
 
 Selecting a method: ``ds.sel({"method": "3d"})`` or ``ds.isel(method=i)`` --
@@ -55,18 +55,16 @@ NOT ``ds.sel(method="3d")``, where xarray takes ``method`` as its own keyword
 
 Example::
 
-    from seaload.structures import compare, structure, paper_heading_to_wave_direction
+    from seaload.structures import compare, structure, heading_to_wave_direction
     s = structure("gva4000_operational")
-    beta = paper_heading_to_wave_direction([90.0], "C")
+    beta = heading_to_wave_direction([90.0], "C")
     mot = compare.motions(s, omega, beta, methods=("strip", "3d"))
     ld = compare.centreline_loads(s, omega, beta, methods=("strip", "3d"),
                                   diffraction=("exact", "even"), motions_ds=mot)
     f2 = ld.internal_load.sel({"method": "strip_exact", "load": "Fy"})
 
-Paper B's figures and table: :func:`paper_b_study` (one structure on a
-lambda / L grid), :func:`normalised_rao`, :func:`normalised_centreline_loads`,
-:func:`added_mass_table` with :data:`PAPER_B_T2`, :func:`peak_wavelength_ratio`,
-:func:`plot_method_panels`.
+Paper B's figures and table are drawn by :mod:`seaload.papers.b.semisub` from :func:`motions` and
+:func:`centreline_loads`; :func:`peak_wavelength_ratio` reads the wavelength of a response peak.
 
 Notes
 -----
@@ -83,21 +81,19 @@ import xarray as xr
 
 from ..constants import DEFAULTS, RIGID_BODY_DOFS
 from ..io import cached, finalize_dataset
-from ..loads import Cut, MassDistribution, PointMass
+from ..loads import Cut
 from ..loads import internal_loads as _internal_loads_3d
 from ..loads import solve_pressures, split_mesh
 from ..loads import strip as strip_loads
 from ..morison import iterate_drag_linearisation, morison_model, sectional_loads, split_force_simplified
-from ..motions import rao as solve_rao
+from ..motions import MassDistribution, PointMass, rao as solve_rao
 from ..strip import strip_theory
 from .models import Swath
 
 LOG = logging.getLogger(__name__)
 
 __all__ = ["METHODS", "LOAD_METHODS", "motions", "centreline_loads", "pressures_3d", "split_force_eq11",
-           "strip_morison_elements", "load_method_label", "PAPER_B_T2", "added_mass_table", "paper_b_t2_table",
-           "normalised_rao", "normalised_centreline_loads", "peak_wavelength_ratio", "paper_b_study",
-           "plot_method_panels"]
+           "strip_morison_elements", "load_method_label", "peak_wavelength_ratio"]
 
 #: Methods of :func:`motions` (and, with the strip diffraction splits, of :func:`centreline_loads`).
 METHODS = ("strip", "morison", "3d")
@@ -275,7 +271,7 @@ def motions(structure, omega, wave_direction, *, methods=METHODS, water_depth=np
         Angular frequencies, rad/s.
     wave_direction : float or array_like
         Directions of propagation, rad (Capytaine's; paper heading beta ->
-        :func:`seaload.structures.paper_heading_to_wave_direction`).
+        :func:`seaload.structures.heading_to_wave_direction`).
     methods : sequence of {"strip", "morison", "3d"}
         See the module docstring.
     water_depth : float, default ``np.inf``
@@ -395,7 +391,7 @@ def centreline_loads(structure, omega, wave_direction, *, methods=METHODS, diffr
         axes (F1 longitudinal shear, F2 split force, F3 vertical shear, F4
         splitting (roll-connecting) moment, F5 pitch-connecting moment, F6
         yaw moment; convert to a paper's axes with
-        :func:`seaload.structures.paper_motion_sign`), and ``RAO`` on
+        :func:`seaload.structures.motion_sign`), and ``RAO`` on
         (method, omega, wave_direction, radiating_dof) used for each entry;
         coordinates as :func:`motions`; ``attrs["moment_point"]``, ``attrs["side"]``.
     """
@@ -500,88 +496,6 @@ def split_force_eq11(structure, omega, *, cm=2.0, water_depth=np.inf):
                                   rho=structure.rho, g=structure.g)
 
 
-# ------------------------------------------------------------------------------------------------
-#  Paper B's figures and table: normalisations, the B-T2 table, peaks
-# ------------------------------------------------------------------------------------------------
-
-#: B-T2 as printed (OCR verbatim, CASES.md): MSV at survival draught, lambda / L = 1.23; A22, A33 / (rho V),
-#: A44, A55 / (rho V L^2) (the normalisation that :data:`STRUCTURE_DATA` uses to read the MSV draught).
-PAPER_B_T2 = {
-    "lambda_over_L": 1.23,
-    "values": {"morison": {"A22": 0.86, "A33": 1.59, "A44": 0.144, "A55": 0.132},
-               "strip": {"A22": 1.16, "A33": 3.15, "A44": 0.0283, "A55": 0.261},
-               "3d": {"A22": 1.51, "A33": 2.06, "A44": 0.0467, "A55": 0.0715}},
-}
-_T2_DOFS = {"A22": "Sway", "A33": "Heave", "A44": "Roll", "A55": "Pitch"}
-
-
-def added_mass_table(structure, motions_ds, lambda_over_l=PAPER_B_T2["lambda_over_L"]):
-    """Paper B's B-T2 coefficients of :func:`motions` output at one wavelength.
-
-    A22 = A_sway,sway / (rho V), A33 = A_heave,heave / (rho V), A44, A55 =
-    A_roll,roll, A_pitch,pitch / (rho V L^2), V the structure's displacement,
-    L its reference length, rotations about (0, 0, 0) (waterplane centre).
-
-    Parameters
-    ----------
-    structure : Structure
-    motions_ds : xarray.Dataset
-        From :func:`motions`; must contain the frequency of ``lambda_over_l``
-        (relative 1e-6: pick it exactly, it is a table value, not interpolated).
-    lambda_over_l : float, default 1.23
-
-    Returns
-    -------
-    xarray.DataArray
-        On (method, coefficient) with coefficient = A22, A33, A44, A55, dimensionless.
-    """
-    r = motions_ds.wavelength_over_L.values
-    i = int(np.argmin(np.abs(r - lambda_over_l)))
-    if abs(r[i] - lambda_over_l) > 1e-6 * lambda_over_l:
-        raise ValueError(f"lambda/L = {lambda_over_l} is not on the frequency grid (nearest {r[i]:.6g})")
-    a = motions_ds.added_mass.isel(omega=i)
-    scale = {"A22": 1.0, "A33": 1.0, "A44": structure.reference_length**2, "A55": structure.reference_length**2}
-    rv = structure.rho * structure.displaced_volume()
-    vals = [a.sel(influenced_dof=d, radiating_dof=d).reset_coords(drop=True) / (rv * scale[c])
-            for c, d in _T2_DOFS.items()]
-    out = xr.concat(vals, dim=xr.DataArray(list(_T2_DOFS), dims="coefficient", name="coefficient"))
-    out.attrs = {"long_name": "B-T2 added mass coefficient (A / rho V; rotations A / rho V L^2)", "units": "1"}
-    return out.transpose("method", "coefficient")
-
-
-def paper_b_t2_table():
-    """The printed B-T2 values as a DataArray on (method, coefficient), method = morison, strip, 3d."""
-    v = PAPER_B_T2["values"]
-    methods = list(v)
-    return xr.DataArray([[v[m][c] for c in _T2_DOFS] for m in methods], dims=("method", "coefficient"),
-                        coords={"method": methods, "coefficient": list(_T2_DOFS)}, name="paper_B_T2",
-                        attrs={"long_name": "Paper B, Table 2 (OCR)", "units": "1"})
-
-
-def normalised_rao(ds):
-    """|RAO| in paper B's normalisation: translations eta / a, rotations eta / (a / lambda) = eta lambda / a."""
-    rot = xr.DataArray([d in ("Roll", "Pitch", "Yaw") for d in ds.radiating_dof.values], dims="radiating_dof",
-                       coords={"radiating_dof": ds.radiating_dof.values})
-    out = abs(ds.RAO) * xr.where(rot, ds.wavelength, 1.0)
-    out.attrs = {"long_name": "eta / a (rotations eta lambda / a)", "units": "1"}
-    return out
-
-
-def split_force_scale(structure):
-    """rho g p L, N/m^2 (force per metre of wave amplitude): paper B's split-force scale, p the pontoon spacing."""
-    return structure.rho * structure.g * 2 * structure.half_spacing * structure.reference_length
-
-
-def normalised_centreline_loads(structure, loads):
-    """|F2| / (rho g p L a) and |F5| / (rho g p L^2 a): paper B's Figs. 13-20 (``load`` = Fy, My)."""
-    force = split_force_scale(structure)
-    il = abs(loads.internal_load.sel(load=["Fy", "My"]))
-    scale = xr.DataArray([force, force * structure.reference_length], dims="load", coords={"load": ["Fy", "My"]})
-    out = il / scale
-    out.attrs = {"long_name": "Q2 / (rho g p L a), Q5 / (rho g p L^2 a)", "units": "1"}
-    return out
-
-
 def peak_wavelength_ratio(curve, lo=None, hi=None):
     """lambda / L of the largest value of ``curve`` (on ``omega``, with ``wavelength_over_L``) in [lo, hi].
 
@@ -609,175 +523,3 @@ def peak_wavelength_ratio(curve, lo=None, hi=None):
     if c[0] >= 0:
         return float(r[i])
     return float(np.exp(np.clip(-c[1] / (2 * c[0]), x[0], x[2])))
-
-
-def paper_b_study(name, lambda_over_l, headings_deg, *, panel_size=None, n_stations=20,
-                  diffraction=strip_loads.DIFFRACTION_SPLITS, side="-"):
-    """Motions and centreline loads of one structure of paper B on a lambda / L grid (B Figs. 5-21, B-T2).
-
-    Parameters
-    ----------
-    name : str
-        :func:`seaload.structures.structure` name.
-    lambda_over_l : array_like
-        Wavelengths over the reference length (deep water).
-    headings_deg : array_like
-        Paper B headings beta, deg (0 = head seas), converted with
-        :func:`seaload.structures.paper_heading_to_wave_direction`.
-    panel_size : float, optional
-        3D panel edge, m (default L / 20).
-    n_stations : int
-    diffraction : sequence
-        Strip diffraction splits of the loads.
-    side : "+" or "-", default "-"
-        Half of the loads: paper B sums over the starboard half (y < 0 in Capytaine's axes).
-
-    Returns
-    -------
-    xarray.Dataset
-        :func:`motions` variables on (method, lambda_over_L, heading, ...),
-        ``internal_load`` on (load_method, lambda_over_L, heading, load) from
-        :func:`centreline_loads`, ``normalised_rao`` and
-        ``normalised_load`` (:func:`normalised_rao`, :func:`normalised_centreline_loads`);
-        ``omega``, ``wavelength``, ``wave_direction`` as coordinates.
-    """
-    from . import paper_heading_to_wave_direction, structure as make
-
-    s = make(name)
-    r = np.asarray(lambda_over_l, float)
-    omega = np.sqrt(2 * np.pi * s.g / (r * s.reference_length))
-    beta = paper_heading_to_wave_direction(np.asarray(headings_deg, float), s.paper)
-    kw = dict(water_depth=np.inf, panel_size=panel_size, n_stations=n_stations)
-    mot = motions(s, omega, beta, **kw)
-    ld = centreline_loads(s, omega, beta, diffraction=diffraction, side=side, motions_ds=mot, **kw)
-    mot["normalised_rao"] = normalised_rao(mot)
-    ld["normalised_load"] = normalised_centreline_loads(s, ld)
-    ld = ld.rename({"method": "load_method", "RAO": "load_RAO"}).drop_vars("load_RAO")
-    out = xr.merge([mot, ld[["internal_load", "normalised_load"]]], compat="override", combine_attrs="override")
-    out = out.assign_coords(lambda_over_L=("omega", r), heading=("wave_direction", np.asarray(headings_deg, float)))
-    out = out.swap_dims({"omega": "lambda_over_L", "wave_direction": "heading"})
-    out.attrs.update(structure=name, reference_length=s.reference_length, pontoon_spacing=2 * s.half_spacing,
-                     side=side)
-    return out
-
-
-def rao_curves(study, heading, dof, *, morison=True):
-    """{method: normalised RAO curve on lambda / L} of a :func:`paper_b_study` at one paper heading (deg)."""
-    return {m: study.normalised_rao.sel({"method": m}).sel(heading=heading, radiating_dof=dof)
-            for m in study.method.values if morison or m != "morison"}
-
-
-def load_curves(study, heading, component, *, morison=True, eq11=False):
-    """{load method: normalised centreline load on lambda / L} of a :func:`paper_b_study`, optionally with
-    paper B's eq. 11 (``"eq. 11"``, :func:`split_force_eq11` over rho g p L) for the split force."""
-    from . import structure as make
-
-    out = {m: study.normalised_load.sel(load_method=m).sel(heading=heading, load=component)
-           for m in study.load_method.values if morison or m != "morison"}
-    if eq11:
-        s = make(study.attrs["structure"])
-        q = np.abs(split_force_eq11(s, study.omega.values)) / split_force_scale(s)
-        out["eq. 11"] = xr.DataArray(q, dims="lambda_over_L", coords={"lambda_over_L": study.lambda_over_L})
-    return out
-
-
-def sway_force_curves(study, heading=90):
-    """{method: |sway exciting force| / (rho g p L a) on lambda / L} of a :func:`paper_b_study` (B Fig. 21)."""
-    from . import structure as make
-
-    f = abs(study.excitation_force.sel(heading=heading, influenced_dof="Sway")) / split_force_scale(
-        make(study.attrs["structure"]))
-    return {m: f.sel({"method": m}) for m in f.method.values}
-
-
-#: Paper B's motion figures: (title, structure, paper heading deg, dof, y label); Morison drawn for the MSV at
-#: survival draught only (where paper B shows it).
-PAPER_B_MOTION_FIGURES = (
-    ("B-F5 MSV transit, heave, β = 90°", "msv_transit", 90, "Heave", "η3 / a"),
-    ("B-F6 MSV transit, pitch, β = 0°", "msv_transit", 0, "Pitch", "η5 λ / a"),
-    ("B-F7 Simon Stevin transit, sway, β = 90°", "simon_stevin_transit", 90, "Sway", "η2 / a"),
-    ("B-F8 Simon Stevin transit, roll, β = 90°", "simon_stevin_transit", 90, "Roll", "η4 λ / a"),
-    ("B-F9 SWATH, sway, β = 90°", "swath", 90, "Sway", "η2 / a"),
-    ("B-F10 SWATH, heave, β = 90°", "swath", 90, "Heave", "η3 / a"),
-    ("B-F11 MSV survival, sway, β = 90°", "msv_survival", 90, "Sway", "η2 / a"),
-    ("B-F12 MSV survival, roll, β = 90°", "msv_survival", 90, "Roll", "η4 λ / a"),
-)
-
-#: Paper B's centreline-load figures: (title, structure, heading deg, load, y label, with eq. 11); load "F2 exciting"
-#: is the sway exciting force of B-F21; Morison drawn for the MSV only.
-PAPER_B_LOAD_FIGURES = (
-    ("B-F13 MSV transit, Q2, β = 90°", "msv_transit", 90, "Fy", "Q2 / ρgpLa", True),
-    ("B-F14 MSV transit, Q5, β = 45°", "msv_transit", 45, "My", "Q5 / ρgpL²a", False),
-    ("B-F15 Simon Stevin, Q2, β = 90°", "simon_stevin_transit", 90, "Fy", "Q2 / ρgpLa", True),
-    ("B-F16 Simon Stevin, Q5, β = 60°", "simon_stevin_transit", 60, "My", "Q5 / ρgpL²a", False),
-    ("B-F17 SWATH, Q2, β = 90°", "swath", 90, "Fy", "Q2 / ρgpLa", False),
-    ("B-F18 SWATH, Q5, β = 60°", "swath", 60, "My", "Q5 / ρgpL²a", False),
-    ("B-F19 MSV survival, Q2, β = 90°", "msv_survival", 90, "Fy", "Q2 / ρgpLa", True),
-    ("B-F20 MSV survival, Q5, β = 45°", "msv_survival", 45, "My", "Q5 / ρgpL²a", False),
-    ("B-F21 MSV survival, sway exciting force, β = 90°", "msv_survival", 90, "F2 exciting", "F2 / ρgpLa", False),
-)
-
-
-def paper_b_panels(studies, which):
-    """Panels for :func:`plot_method_panels` from ``{structure name: paper_b_study}``: ``which`` = "motions" or "loads"."""
-    if which == "motions":
-        return [(title, rao_curves(studies[name], heading, dof, morison=name == "msv_survival"), ylabel)
-                for title, name, heading, dof, ylabel in PAPER_B_MOTION_FIGURES]
-    if which == "loads":
-        return [(title, sway_force_curves(studies[name], heading) if load == "F2 exciting" else
-                 load_curves(studies[name], heading, load, morison=name.startswith("msv"), eq11=eq11), ylabel)
-                for title, name, heading, load, ylabel, eq11 in PAPER_B_LOAD_FIGURES]
-    raise ValueError(f"which must be 'motions' or 'loads', got {which!r}")
-
-
-def paper_b_studies(headings_deg, lambda_over_l, *, panels_per_length, n_stations=20, parameters=None):
-    """:func:`paper_b_study` of each structure of ``{name: paper headings deg}`` (3D panels L / panels_per_length),
-    and their concatenation along ``structure`` as one project dataset: ``(studies, dataset)``."""
-    from . import structure as make
-
-    studies = {name: paper_b_study(name, lambda_over_l, h, n_stations=n_stations,
-                                   panel_size=make(name).reference_length / panels_per_length)
-               for name, h in headings_deg.items()}
-    ds = xr.concat(list(studies.values()), dim=xr.DataArray(list(studies), dims="structure", name="structure"),
-                   join="outer", combine_attrs="drop_conflicts")
-    return studies, finalize_dataset(ds, method="3d+strip+morison", parameters=parameters)
-
-
-_STYLE_OF = {"3d": ("3D", "3D"), "strip": ("strip", "strip"), "morison": ("Morison", "Morison"),
-             "strip_exact": ("strip", "strip, exact (own-pontoon) diffraction"),
-             "strip_integrand": ("strip", "strip INCLUDING odd diffraction (b)"),
-             "strip_even": ("strip", "strip WITHOUT odd diffraction (a)")}
-_EXTRA = {"strip_integrand": {"color": "C1", "linestyle": "-."}, "strip_even": {"color": "C9", "linestyle": ":"}}
-
-
-def plot_method_panels(panels, *, ncols=2, x="lambda_over_L"):
-    """Paper B style panels: one per (title, {method label: curve}, ylabel), log lambda / L axis.
-
-    Method labels: those of :func:`motions` / :func:`centreline_loads` (styles
-    from :data:`seaload.plotting.METHOD_STYLES`), or any other label (a grey
-    dashed curve, e.g. ``"eq. 11"``).  Returns ``(fig, axes)``.
-    """
-    from matplotlib.ticker import NullFormatter
-
-    from .. import plotting
-
-    n = len(panels)
-    nrows = int(np.ceil(n / ncols))
-    fig, axes = plotting.figure(nrows, ncols, height=2.4 * nrows + 0.5)
-    axes = np.atleast_1d(axes).ravel()
-    for ax, (title, curves, ylabel) in zip(axes, panels):
-        for key, da in curves.items():
-            style, text = _STYLE_OF.get(key, (None, key))
-            kwargs = dict(_EXTRA.get(key, {}))
-            if style is None:
-                kwargs.update(color="0.5", linestyle="--")
-            plotting.line(ax, da, x, method=style, label=text, xlabel="λ / L", ylabel=ylabel, **kwargs)
-        ax.set_xscale("log")
-        ax.set_xticks([0.25, 0.5, 1, 2, 4, 8], ["0.25", "0.5", "1", "2", "4", "8"])
-        ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set_title(title, fontsize=9)
-        ax.set_ylim(bottom=0)
-    for ax in axes[n:]:
-        ax.set_visible(False)
-    plotting.shared_legend(fig, axes)
-    return fig, axes

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..constants import RIGID_BODY_DOFS
 
-__all__ = ["PAPERS", "paper_heading_to_wave_direction", "wave_direction_to_paper_heading", "paper_motion_sign"]
+__all__ = ["PAPERS", "heading_to_wave_direction", "wave_direction_to_heading", "motion_sign"]
 
 PAPERS = ("B", "C")
 
@@ -33,7 +33,7 @@ def _check_paper(paper):
         raise ValueError(f"paper must be one of {PAPERS}, got {paper!r}")
 
 
-def paper_heading_to_wave_direction(beta_deg, paper):
+def heading_to_wave_direction(beta_deg, paper):
     """Capytaine ``wave_direction`` (rad, in [0, 2 pi)) of a paper heading beta (deg, 0 = head seas)."""
     _check_paper(paper)
     beta = np.asarray(beta_deg, float)
@@ -42,13 +42,13 @@ def paper_heading_to_wave_direction(beta_deg, paper):
     return np.mod(np.pi + np.radians(beta), 2 * np.pi)
 
 
-def wave_direction_to_paper_heading(wave_direction, paper):
+def wave_direction_to_heading(wave_direction, paper):
     """Paper heading beta (deg, in [0, 360)) of a Capytaine ``wave_direction`` (rad)."""
     _check_paper(paper)
     return np.mod(np.degrees(np.asarray(wave_direction, float) - np.pi), 360.0)
 
 
-def paper_motion_sign(dof, paper):
+def motion_sign(dof, paper):
     """+1 or -1: the paper's motion (or load) component = sign x Capytaine's.
 
     ``dof`` is a Capytaine dof name (Surge..Yaw) or a load component (Fx..Mz).

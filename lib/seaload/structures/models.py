@@ -27,9 +27,8 @@ import numpy as np
 
 from ..bem3d import semi_submersible, swath
 from ..constants import DEFAULTS
-from ..loads import MassDistribution, SegmentMass
 from ..morison import cylinder, pontoon
-from ..motions import MassModel, hydrostatic_stiffness
+from ..motions import MassDistribution, MassModel, SegmentMass, hydrostatic_stiffness
 from ..sections.geometry import Hull, Section, multi_hull, rectangle, submerged_circle, submerged_rectangle
 from ..strip.hull import Strip, StripHull, prismatic
 from .data import STRUCTURE_DATA, derived_value
@@ -107,7 +106,7 @@ class Structure:
     def mass_distribution(self):
         """Port and starboard line masses reproducing the mass model exactly (mass, G, radii).
 
-        Two equal :class:`~seaload.loads.SegmentMass` at y = +-Y, z = z_G, length l,
+        Two equal :class:`~seaload.motions.SegmentMass` at y = +-Y, z = z_G, length l,
         section radii (s_y, s_z), from k_xx^2 = q + s_z^2, k_yy^2 = l^2/12 + s_z^2,
         k_zz^2 = l^2/12 + q with q = Y^2 + s_y^2; Y is the pontoon (hull)
         half-spacing when q allows it (else Y = sqrt(q), s_y = 0).

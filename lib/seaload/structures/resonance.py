@@ -568,9 +568,9 @@ def resonance_study(structure, omega, *, heading_deg=0.0, dof="Pitch", partner="
         The motions on the (refined) grid, the decomposition per method, the
         term swaps (an empty Dataset when not asked).
     """
-    from .headings import paper_heading_to_wave_direction
+    from .headings import heading_to_wave_direction
 
-    beta = float(paper_heading_to_wave_direction(float(heading_deg), structure.paper))
+    beta = float(heading_to_wave_direction(float(heading_deg), structure.paper))
     omega = np.sort(np.atleast_1d(np.asarray(omega, float)))
     mot = _solve(structure, omega, [beta], methods, isolated, panel_size, n_stations, water_depth)
     if int(refine) != refine or refine < 0:

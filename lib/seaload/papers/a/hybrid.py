@@ -1,4 +1,4 @@
-"""Paper A hybrid 3D-strip case workflows: run the hybrid and full 3D on one hull, compare, plot.
+"""Paper A hybrid 3D-strip case workflows (notebook ``A_hybrid_3d_strip``): run the hybrid and full 3D on one hull, compare, plot.
 
 Wu & Price (1986), paper A of the workbook, §5 and Figs. 9-12 (CASES.md A-E16, A-F9, A-F12):
 
@@ -18,8 +18,8 @@ truncation error.  Results carry a ``method`` dimension (``"3D"``,
 ``ds.sel(method=...)`` is xarray's fill-method keyword), the cost as the
 ``unknowns`` coordinate on ``method`` (panels P for 3D, E + (N+1) Q for the
 hybrid) and CPU seconds per frequency in ``attrs``
-(:data:`seaload.shallow.studies.TIMING_ATTR`, machine-dependent: not saved by
-:func:`seaload.shallow.studies.combine_studies`).
+(:data:`seaload.progress.TIMING_ATTR`, machine-dependent: not saved by
+:func:`seaload.io.stack_cases`).
 
 Every value the paper leaves out is in :data:`PAPER_A_HYBRID`, the one place
 the notebook reads them from.  Conventions: Capytaine's (SI, radians,
@@ -31,18 +31,17 @@ import logging
 import numpy as np
 import xarray as xr
 
-from ..bem3d import solve_body
-from ..bem3d.studies import peak
-from ..constants import DEFAULTS
-from ..io import finalize_dataset
-from ..sections.nondim import nondimensional_coefficients
-from ..shallow.studies import TIMING_ATTR, _timed
-from .boxes import box_body, hybrid_3d_strip
+from ...bem3d import solve_body
+from ...constants import DEFAULTS
+from ...io import finalize_dataset
+from ...sections.nondim import nondimensional_coefficients
+from ...progress import TIMING_ATTR, timed
+from ...hybrid.boxes import box_body, hybrid_3d_strip
 
 LOG = logging.getLogger(__name__)
 
 __all__ = ["PAPER_A_HYBRID", "REFERENCE", "method_label", "compare_hybrid", "hybrid_case", "omega_from_x",
-           "nondimensional", "error_to_peak", "valid_kl", "first_peak", "timings", "plot_curves"]
+           "nondimensional", "error_to_peak", "valid_kl", "timings", "plot_curves"]
 
 #: Paper A Figs. 9 and 12 inputs, as stated (OCR, CASES.md §A) and as assumed where the paper is silent.
 PAPER_A_HYBRID = {
@@ -126,12 +125,12 @@ def compare_hybrid(length, beam, draft, omega, *, orders=(3,), panel_size, end_l
     parts, unknowns, cpu = [], [], {}
     # The indirect BIE on the same mesh: the hybrid is a reduction of exactly that system, so the difference
     # is the error of the midbody expansion alone (the direct BIE would add the two methods' mesh errors).
-    ref, cpu[REFERENCE] = _timed(lambda: solve_body(body, omega, method="indirect", **env))
+    ref, cpu[REFERENCE] = timed(lambda: solve_body(body, omega, method="indirect", **env))
     parts.append(ref)
     unknowns.append(int(body.mesh.nb_faces))
     hybrid_attrs = {}
     for n in orders:
-        ds, cpu[method_label(n)] = _timed(lambda: hybrid_3d_strip(
+        ds, cpu[method_label(n)] = timed(lambda: hybrid_3d_strip(
             length, beam, draft, omega, order=n, panel_size=panel_size, end_length=end_length,
             submergence=submergence, rotation_center=rotation_center, **env))
         parts.append(ds)
@@ -265,20 +264,6 @@ def valid_kl(error, threshold):
     return float(kl[bad[0] - 1]) if bad[0] > 0 else float("nan")
 
 
-def first_peak(da, dim="omega"):
-    """(abscissa, value) of the first local maximum of a real curve along ``dim`` (parabolic refinement).
-
-    The curve's maximum if it has no interior local maximum.  Uses
-    :func:`seaload.bem3d.studies.peak` on the curve up to one point past the
-    first local maximum.
-    """
-    y = np.asarray(da.values, float)
-    inner = np.flatnonzero((y[1:-1] >= y[:-2]) & (y[1:-1] > y[2:])) + 1
-    if inner.size == 0:
-        return peak(da, dim)
-    return peak(da.isel({dim: slice(0, inner[0] + 2)}), dim)
-
-
 def timings(ds):
     """{method: CPU seconds per frequency} from the attrs of :func:`compare_hybrid`."""
     return {str(m): float(ds.attrs[f"{TIMING_ATTR}_{str(m).replace(' ', '_')}"]) for m in ds.method.values}
@@ -302,7 +287,7 @@ def plot_curves(panels, x="x", *, ncols=2, xlabel=None, ylabel=None):
     -------
     (matplotlib.figure.Figure, ndarray of Axes)
     """
-    from .. import plotting
+    from ... import plotting
 
     ncols = min(ncols, len(panels))
     shape = (-(-len(panels) // ncols), ncols)

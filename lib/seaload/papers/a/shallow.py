@@ -1,4 +1,4 @@
-"""Paper A shallow-draft case workflows: build plan, hull and mass model, run each method, compare with full 3D.
+"""Paper A shallow-draft case workflows (notebook ``A_shallow_draft_barges``): build plan, hull and mass model, run each method, compare with full 3D.
 
 Wu & Price (1986), paper A of the workbook, §3 and Figs. 1-4 (CASES.md A-F1..A-F4):
 
@@ -26,8 +26,8 @@ reads them from.  Results carry a ``method`` dimension; select with
 ``ds.sel({"method": "3D"})`` (``ds.sel(method=...)`` is xarray's fill-method
 keyword).  Cost: ``unknowns`` (a coordinate on ``method``: panels of S_0, of
 the hull plus lid, or of the strip's flat contour C_0) and CPU seconds per
-frequency in ``attrs`` (:data:`TIMING_ATTR`, machine-dependent: drop it with
-:func:`without_timings` before saving, so that the same inputs give the same
+frequency in ``attrs`` (:data:`seaload.progress.TIMING_ATTR`, machine-dependent: drop it with
+:func:`seaload.progress.without_timings` before saving, so that the same inputs give the same
 bytes).
 
 Conventions: Capytaine's (SI, radians, e^{-i omega t}, z up from the mean free
@@ -37,26 +37,26 @@ about the waterline origin).  Paper A's heading beta is converted once, by
 """
 
 import logging
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
 import xarray as xr
 
-from ..bem3d import box_barge, clustered_box_barge, semi_submersible, solve_body, triangular_deck
-from ..constants import DEFAULTS
-from ..io import finalize_dataset
-from ..motions import MassModel, inertia_matrix, natural_frequency, rao
-from ..waves import wavenumber
-from .plan import rectangle, triangle, twin_pontoons
-from .plate3d import shallow_draft_3d, shallow_draft_rao
-from .strip2d import shallow_draft_strip
+from ...bem3d import box_barge, clustered_box_barge, semi_submersible, solve_body, triangular_deck
+from ...constants import DEFAULTS
+from ...io import finalize_dataset
+from ...motions import MassModel, inertia_matrix, natural_frequency, rao
+from ...progress import TIMING_ATTR, timed
+from ...waves import angular_frequency, wavenumber
+from ...shallow.plan import plan_rectangle, plan_triangle, twin_pontoons
+from ...shallow.plate3d import shallow_draft_3d, shallow_draft_rao
+from ...shallow.strip2d import shallow_draft_strip
 
 LOG = logging.getLogger(__name__)
 
 __all__ = [
-    "PAPER_A", "METHODS", "TIMING_ATTR", "ShallowCase", "paper_a_case", "wave_direction_from_paper_a",
-    "omega_for_wavelength", "paper_a_omega", "compare_methods", "combine_studies", "response", "accuracy", "without_timings",
+    "PAPER_A", "METHODS", "ShallowCase", "paper_a_case", "wave_direction_from_paper_a",
+    "paper_a_omega", "compare_methods", "response", "accuracy",
     "plot_case", "beam_over_draft_study", "beam_over_draft_differences", "plot_beam_over_draft", "RESONANT_DOFS",
 ]
 
@@ -93,8 +93,6 @@ PAPER_A = {
 METHODS = ("3D", "shallow 3D", "shallow strip")
 
 #: attrs key prefix of the measured CPU seconds per frequency (one per method)
-TIMING_ATTR = "cpu_seconds_per_omega"
-
 _STYLES = {
     "3D": {"color": "k", "linestyle": "-"},
     "shallow 3D": {"color": "C0", "linestyle": "-", "marker": "o", "markersize": 4, "markerfacecolor": "none"},
@@ -117,13 +115,6 @@ def wave_direction_from_paper_a(beta_deg):
     return np.radians(np.asarray(beta_deg, float))
 
 
-def omega_for_wavelength(wavelength, water_depth=np.inf, g=DEFAULTS["g"]):
-    """omega (rad/s) of waves of length ``wavelength`` (m): omega^2 = g k tanh(k d), k = 2 pi / lambda."""
-    from ..bem3d.studies import omega_from_ka
-
-    return omega_from_ka(2 * np.pi / np.asarray(wavelength, float), 1.0, water_depth, g)
-
-
 def paper_a_omega(case, n):
     """The ``n`` frequencies (rad/s, ascending) over which the A notebook plots ``case`` (a :class:`ShallowCase`).
 
@@ -135,7 +126,7 @@ def paper_a_omega(case, n):
     if case.name == "F3":
         return np.sort(2 * np.pi / np.linspace(6.0, 20.0, n))
     ref, span = (case.beam, (6.0, 0.5)) if case.name == "F2" else (case.length, (2.5, 0.3))
-    return np.linspace(*omega_for_wavelength(np.array(span) * ref), n)
+    return np.linspace(*angular_frequency(2 * np.pi / (np.array(span) * ref)), n)
 
 
 @dataclass(frozen=True)
@@ -190,7 +181,7 @@ def paper_a_case(figure, *, rho=PAPER_A["rho"]):
         mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
         # A-F4 (B/h = 47): full 3D on the edge-clustered box without a lid (see beam_over_draft_study)
         hull = box_barge if figure == "F1" else clustered_box_barge
-        return ShallowCase(figure, rectangle(L, B), h, mm, lambda s: hull(
+        return ShallowCase(figure, plan_rectangle(L, B), h, mm, lambda s: hull(
             L, B, h, panel_size=s, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass), L, B, strip=True)
     if figure == "F2":
         plan = twin_pontoons(p["pontoon_length"], p["pontoon_beam"], p["pontoon_spacing"])
@@ -201,34 +192,28 @@ def paper_a_case(figure, *, rho=PAPER_A["rho"]):
             center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass),
             p["pontoon_length"], p["pontoon_spacing"] + p["pontoon_beam"])
     L, B, h = p["length"], p["beam"], p["draft"]
-    plan = triangle(L, B)
+    plan = plan_triangle(L, B)
     mm = _free_floating(plan.area * h, p["radii_of_gyration"], rho)
     return ShallowCase(figure, plan, h, mm, lambda s: triangular_deck(
         L, B, h, panel_size=s, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass), L, B)
 
 
-def _timed(fn):
-    t0 = time.process_time()
-    out = fn()
-    return out, time.process_time() - t0
-
-
 def _rao_3d(case, omega, beta, panel_size, water_depth, rho, g):
     body = case.full_body(panel_size)
-    ds, cpu = _timed(lambda: solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g))
+    ds, cpu = timed(lambda: solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g))
     xi = rao(ds, inertia_matrix=inertia_matrix(case.mass_model))
     lid = 0 if body.lid_mesh is None else body.lid_mesh.nb_faces
     return xi, int(body.mesh.nb_faces + lid), cpu
 
 
 def _rao_shallow_3d(case, omega, beta, panel_size, water_depth, rho, g):
-    ds, cpu = _timed(lambda: shallow_draft_3d(case.plan, case.draft, omega, beta, water_depth=water_depth,
+    ds, cpu = timed(lambda: shallow_draft_3d(case.plan, case.draft, omega, beta, water_depth=water_depth,
                                               panel_size=panel_size, rho=rho, g=g, mass_model=case.mass_model))
     return shallow_draft_rao(ds), int(ds.attrs["nb_panels"]), cpu
 
 
 def _rao_strip(case, omega, beta, n_panels, water_depth, rho, g):
-    ds, cpu = _timed(lambda: shallow_draft_strip(case.length, case.beam, case.draft, omega, beta,
+    ds, cpu = timed(lambda: shallow_draft_strip(case.length, case.beam, case.draft, omega, beta,
                                                  water_depth=water_depth, n_panels=n_panels, rho=rho, g=g,
                                                  mass_model=case.mass_model))
     return shallow_draft_rao(ds), int(n_panels), cpu
@@ -368,7 +353,7 @@ def beam_over_draft_study(omega, wave_direction, *, beam_over_draft=PAPER_A["F1"
         mm = _free_floating(L * B * h, p["radii_of_gyration"], rho)
         body = clustered_box_barge(L, B, h, panel_size=full_panel_size, center_of_mass=(0.0, 0.0, 0.0), mass=mm.mass)
         full = solve_body(body, omega, beta, water_depth=water_depth, rho=rho, g=g)
-        sd = shallow_draft_3d(rectangle(L, B), h, omega, beta, water_depth=water_depth,
+        sd = shallow_draft_3d(plan_rectangle(L, B), h, omega, beta, water_depth=water_depth,
                               panel_size=shallow_panel_size, rho=rho, g=g, mass_model=mm)
         m = inertia_matrix(mm)
         raos.append([rao(full, inertia_matrix=m).drop_attrs(), shallow_draft_rao(sd).drop_attrs()])
@@ -432,7 +417,7 @@ def plot_beam_over_draft(ds, panels, *, x="omega"):
     """
     import matplotlib.pyplot as plt
 
-    from .. import plotting
+    from ... import plotting
 
     fig, axes = plotting.figure(1, len(panels), width=3.4 * len(panels), height=3.2, squeeze=False)
     axes = axes.ravel()
@@ -449,25 +434,6 @@ def plot_beam_over_draft(ds, panels, *, x="omega"):
         ax.set_ylim(bottom=0.0)
     plotting.shared_legend(fig, axes)
     return fig, axes
-
-
-def without_timings(ds):
-    """``ds`` without the machine-dependent ``cpu_seconds_per_omega_*`` attrs (deterministic bytes on disk)."""
-    out = ds.copy()
-    out.attrs = {k: v for k, v in ds.attrs.items() if not k.startswith(TIMING_ATTR)}
-    return out
-
-
-def combine_studies(studies):
-    """Stack ``{case name: compare_methods result}`` along ``case`` (outer join) for one dataset on disk.
-
-    :func:`seaload.sections.studies.combine_cases`: the per-case attrs (the
-    timings with them) are dropped, each case's ``parameters`` and ``method``
-    kept as ``{case: parameters}``.
-    """
-    from ..sections.studies import combine_cases
-
-    return combine_cases(studies)
 
 
 #: paper A's non-dimensional responses (CASES.md A.4 item 9): long_name, units (translations, rotations)
@@ -521,7 +487,7 @@ def plot_case(panels, x, *, ncols=3, xlabel=None):
 
     Returns ``(fig, axes)``.
     """
-    from .. import plotting
+    from ... import plotting
 
     n = len(panels)
     ncols = min(ncols, n)

@@ -1,4 +1,4 @@
-"""Paper C's GVA 4000 study: improved strip theory (opposed motion potentials) vs Morison, 3D and paper B's strip.
+"""Paper C's GVA 4000 study (notebooks ``C_gva4000_opposed_motion``, ``C_gva4000_long_term``): improved strip theory (opposed motion potentials) vs Morison, 3D and paper B's strip.
 
 Lindberg, Mathisen & Børresen, *Improved strip theory for wave-induced loads
 on twin hull semisubmersibles* (the workbook's paper C; CASES.md §C):
@@ -23,7 +23,7 @@ on twin hull semisubmersibles* (the workbook's paper C; CASES.md §C):
 pontoon's own Haskind force, equal by linearity to the opposed-motion split of
 paper C; "usual strip theory" is paper B's ``"even"`` (assumption a) and
 ``"integrand"`` (assumption b).  Headings are paper C's beta (deg, 0 = head
-seas), converted once by :func:`seaload.structures.paper_heading_to_wave_direction`;
+seas), converted once by :func:`seaload.structures.heading_to_wave_direction`;
 the magnitudes plotted do not depend on the paper's axis signs.
 
 Non-dimensional forms (C-F3 to C-F17, C.4 nomenclature; B = distance between
@@ -42,16 +42,16 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..bem3d.solve import quiet_loggers
-from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..io import combined_provenance, finalize_dataset
-from ..loads import LOADS
-from ..sections.split import HULLS, SPLITS, diffraction_split
-from ..spectra import significant_response_curve
-from ..waves import wavenumber
-from . import compare
-from .headings import paper_heading_to_wave_direction, wave_direction_to_paper_heading
-from .models import structure as build_structure
+from ...bem3d.solve import quiet_loggers
+from ...constants import DEFAULTS, RIGID_BODY_DOFS
+from ...io import combined_provenance, finalize_dataset, stack_cases
+from ...loads import LOADS
+from ...sections.split import HULLS, SPLITS, diffraction_split
+from ...spectra import significant_response_curve
+from ...waves import angular_frequency, wavenumber
+from ...structures import compare
+from ...structures.headings import heading_to_wave_direction, wave_direction_to_heading
+from ...structures.models import structure as build_structure
 
 LOG = logging.getLogger(__name__)
 
@@ -92,9 +92,7 @@ def omega_for_wavelength_ratio(lambda_over_L, reference_length, water_depth=np.i
     lam = np.asarray(lambda_over_L, float) * float(reference_length)
     if np.any(~np.isfinite(lam)) or np.any(lam <= 0):
         raise ValueError("lambda_over_L and reference_length must be finite and > 0")
-    k = 2 * np.pi / lam
-    omega = np.sqrt(g * k * (np.tanh(k * water_depth) if np.isfinite(water_depth) else 1.0))
-    return np.sort(omega)
+    return np.sort(angular_frequency(2 * np.pi / lam, water_depth, g))
 
 
 def _breadth(structure):
@@ -164,8 +162,8 @@ def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "mo
     s = build_structure(f"gva4000_{draught}")
     omega = omega_for_wavelength_ratio(lambda_over_L, s.reference_length, water_depth, s.g)
     headings = np.asarray(headings_deg, float)
-    beta = paper_heading_to_wave_direction(headings, "C")
-    from ..morison.model import MorisonValidityWarning
+    beta = heading_to_wave_direction(headings, "C")
+    from ...morison.model import MorisonValidityWarning
 
     # Expected, so silenced (and recorded in attrs): paper C shows Morison down to lambda/L = 0.4 although
     # lambda < 5 D there; the Morison drag damping differs per heading (compare logs it); Capytaine's
@@ -265,7 +263,7 @@ def long_term_study(ds, *, methods, scatter=None, model=None, return_periods_yea
         ``contour_level`` (method, load, return_period; N, N m), ``contour_over_long_term``, the contour's worst
         ``worst_hs``, ``worst_tz``, ``worst_heading`` (paper C's beta, deg) and ``cycles``.
     """
-    from .. import statistics as st
+    from ... import statistics as st
 
     scatter = st.north_atlantic_scatter() if scatter is None else st.check_scatter(scatter)
     model = st.DNV_NORTH_ATLANTIC if model is None else model
@@ -308,7 +306,7 @@ def long_term_study(ds, *, methods, scatter=None, model=None, return_periods_yea
                                  **worst.data_vars}))
     out = xr.concat(parts, dim="model").assign_coords(model=list(methods), return_period=periods)
     out["worst_heading"] = xr.apply_ufunc(
-        lambda w: wave_direction_to_paper_heading(w, "C"), out["worst_heading"])
+        lambda w: wave_direction_to_heading(w, "C"), out["worst_heading"])
     out["contour_over_long_term"] = out["contour_level"] / out["long_term_level"]
     units = ds.internal_load.attrs.get("units", "")
     attrs = {
@@ -343,7 +341,7 @@ def long_term_figure(lt, *, loads=("Fy", "Fz", "Mx", "Mz")):
     long-term levels of the return periods (open circles on the curves) and the contour levels (filled
     squares, at the same exceedance: to the right of a circle, the contour is conservative).
     """
-    from .. import plotting
+    from ... import plotting
 
     loads = [n for n in loads if n in lt["load"].values]
     fig, axes = plotting.figure(1, len(loads), width=3.1 * len(loads), height=3.2, squeeze=False)
@@ -433,16 +431,14 @@ def combine_paper_c(draughts, section=None, short_term=None):
     ----------
     draughts : dict
         ``{"operational": gva4000_study(...), "transit": ...}``, stacked with
-        :func:`seaload.sections.studies.combine_cases` (outer join on omega, method, wave_direction).
+        :func:`seaload.io.stack_cases` (outer join on omega, method, wave_direction).
     section : xarray.Dataset, optional
         :func:`section_split_study`; its variables get the prefix ``section_`` and its frequency
         dimension is renamed ``omega_2d`` (its own grid).
     short_term : xarray.Dataset, optional
         :func:`short_term_study`; variables prefixed ``short_term_``.
     """
-    from ..sections.studies import combine_cases
-
-    out = combine_cases(draughts)
+    out = stack_cases(draughts)
     parts = [out]
     if section is not None:
         sec = section.drop_attrs(deep=False).rename(omega="omega_2d", wavenumber="wavenumber_2d",
@@ -494,7 +490,7 @@ def eq11_inertia_coefficient(structure):
     Submerged pontoon: the b x h rectangle; surface-piercing (transit): the section mirrored about the
     water surface, b x 2 T (paper B §2.4: "the cross-section mirrored about the water surface").
     """
-    from ..morison.coefficients import rectangle_inertia_coefficient
+    from ...morison.coefficients import rectangle_inertia_coefficient
 
     height = structure.pontoon_height if structure.pontoons_submerged else 2.0 * structure.draft
     return rectangle_inertia_coefficient(height, structure.pontoon_beam)
@@ -609,7 +605,7 @@ def panel_figure(panels, *, ncols=3, xlabel="λ / L (L = 80.6 m)", xscale="log",
         improved strip theory and Morison, so that the narrow spikes of paper B's integrand split
         (standing-wave and irregular frequencies) and single 3D outliers are clipped, not scaled to.
     """
-    from .. import plotting
+    from ... import plotting
 
     n = len(panels)
     ncols = min(ncols, n)

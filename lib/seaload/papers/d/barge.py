@@ -37,13 +37,14 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..io import combined_provenance, finalize_dataset
-from ..progress import progress
-from ..motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
-from ..waves import wavenumber
-from .bodies import box_barge
-from .solve import MAX_PANEL_OVER_CLEARANCE, MIN_KD, check_kd, make_solver, solve_body
+from ...constants import DEFAULTS, RIGID_BODY_DOFS
+from ...io import combined_provenance, finalize_dataset
+from ...progress import progress
+from ...motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
+from ...peaks import peak
+from ...waves import angular_frequency, wavenumber
+from ...bem3d.bodies import box_barge
+from ...bem3d.solve import MAX_PANEL_OVER_CLEARANCE, MIN_KD, check_kd, make_solver, solve_body
 
 LOG = logging.getLogger(__name__)
 
@@ -189,7 +190,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
 
     Returns
     -------
-    seaload.loads.MassDistribution
+    seaload.motions.MassDistribution
         Checked against ``barge.mass_model(rho)`` (mass and G).
 
     Raises
@@ -197,7 +198,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
     ValueError
         If the radii cannot be met by such a distribution.
     """
-    from ..loads import MassDistribution, SegmentMass
+    from ...motions import MassDistribution, SegmentMass
 
     kx, ky, kz = (float(v) for v in barge.radii_of_gyration)
     sy2, sz2, r2 = (kx**2 + kz**2 - ky**2) / 2, (kx**2 + ky**2 - kz**2) / 2, (ky**2 + kz**2 - kx**2) / 2
@@ -225,7 +226,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
 
 
 def stated_mass_numbers(barge, figure):
-    """Ours for paper D's stated KG and radii of gyration of ``figure`` (keys of :mod:`seaload.papers_numbers`).
+    """Ours for paper D's stated KG and radii of gyration of ``figure`` (keys of :mod:`seaload.papers.stated`).
 
     Those of the mass distribution the loads and motions use (:func:`barge_mass_distribution`): G above the
     keel (m) and the radii of gyration about G (m), keyed ``"<figure> KG"``, ``"<figure> i_x"`` ... ``i_z``.
@@ -307,8 +308,7 @@ def _built_body(barge, panel_size, symmetric):
 
 def omega_from_ka(ka, half_beam, water_depth=np.inf, g=PAPER_D["g"]):
     """Angular frequency (rad/s) of the waves of wavenumber k = ka / a in depth d: omega^2 = g k tanh(kd)."""
-    k = np.asarray(ka, float) / half_beam
-    return np.sqrt(g * k * (np.tanh(k * water_depth) if np.isfinite(water_depth) else 1.0))
+    return angular_frequency(np.asarray(ka, float) / half_beam, water_depth, g)
 
 
 # --------------------------------------------------------------------------
@@ -327,7 +327,7 @@ def _motions(ds, mass_distribution, stiffness, roll_damping_fraction):
 
 
 def _responses_3d(barge, omega, wave_direction, *, water_depth, panel_size, rho, g, roll_damping_fraction):
-    from ..loads import Cut, internal_loads, restoring_stiffness, solve_pressures
+    from ...loads import Cut, internal_loads, restoring_stiffness, solve_pressures
 
     body = barge_body(barge, panel_size=panel_size, water_depth=water_depth)
     pressures = solve_pressures(body, omega, wave_direction, water_depth=water_depth, rho=rho, g=g,
@@ -357,13 +357,13 @@ def _responses_strip(barge, omega, wave_direction, *, water_depth, panel_size, r
     as the 3D route.
     """
     try:
-        from ..loads import strip as strip_loads
-        from ..strip import prismatic, strip_theory
+        from ...loads import strip as strip_loads
+        from ...strip import prismatic, strip_theory
     except ImportError as exc:
         raise NotImplementedError(
             f"method 'strip' needs seaload.strip.strip_theory and seaload.loads.strip: {exc}") from exc
-    from ..loads import Cut
-    from ..sections.geometry import rectangle
+    from ...loads import Cut
+    from ...sections.geometry import rectangle
 
     hull = prismatic(rectangle(barge.beam, barge.draft, n_panels=STRIP_SECTION_PANELS), barge.length, STRIP_STATIONS)
     ds, sectional = strip_theory(hull, omega, wave_direction, water_depth=water_depth, rho=rho, g=g,
@@ -520,7 +520,7 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         Yaw), N/m^2 and N m/m^2 per unit wave amplitude squared, yaw about
         the origin; coordinates ``wavenumber``, ``ka``.
     """
-    from .. import drift
+    from ... import drift
 
     omega = np.atleast_1d(np.asarray(omega, float))
     beta = np.atleast_1d(np.asarray(wave_direction, float))
@@ -774,20 +774,6 @@ def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
 #  Reading and plotting
 # --------------------------------------------------------------------------
 
-def peak(da, dim):
-    """(abscissa, value) of the maximum of a real DataArray along ``dim`` (parabolic refinement on a uniform grid)."""
-    y = np.asarray(da.values, float)
-    x = np.asarray(da[dim].values, float)
-    i = int(np.nanargmax(y))
-    if 0 < i < len(y) - 1:
-        y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-        den = y0 - 2 * y1 + y2
-        if den < 0 and np.isclose(x[i + 1] - x[i], x[i] - x[i - 1]):
-            s = 0.5 * (y0 - y2) / den
-            return float(x[i] + s * (x[i + 1] - x[i])), float(y1 - 0.25 * (y0 - y2) * s)
-    return float(x[i]), float(y[i])
-
-
 #: line styles of the methods and drift routes in :func:`plot_panels`
 CURVE_STYLES = {
     "3d": {"linestyle": "-"},
@@ -824,7 +810,7 @@ def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=
     style : str, optional
         Dimension drawn as line styles (:data:`CURVE_STYLES`).
     """
-    from .. import plotting
+    from ... import plotting
     import matplotlib.pyplot as plt
 
     n = len(panels)
@@ -907,7 +893,7 @@ def long_wave_limits(ds, *, g=PAPER_D["g"]):
         ``long_name``; NaN where k d > :data:`LIMIT_KD_MAX`.  (The coefficients' limits are in
         :mod:`seaload.bem3d.limits`.)
     """
-    from . import limits
+    from ...bem3d import limits
     depths = [float(d) for d in ds.water_depth.values if np.isfinite(d)]
     w = ds.omega.values
     rows = {name: [] for name in ("surge_rao", "heave_rao")}
@@ -931,7 +917,7 @@ def chart_long_wave_limits(charts, length_over_half_beam, *, rho=PAPER_D["rho"],
     A_wp = 4 l a, V = 8 l a h (:mod:`seaload.bem3d.limits`); a and a/h from ``PAPER_D["charts"]``; NaN where
     k d > :data:`LIMIT_KD_MAX`.
     """
-    from . import limits
+    from ...bem3d import limits
     ds = charts.sel(length_over_half_beam=length_over_half_beam)
     a = float(PAPER_D["charts"]["half_beam"])
     draft = a / float(PAPER_D["charts"]["half_beam_over_draft"])

@@ -1,4 +1,4 @@
-"""seaload.shallow.studies: paper A case workflows (Figs. 1-4), checked against independent references.
+"""seaload.papers.a.shallow: paper A case workflows (Figs. 1-4), checked against independent references.
 
 References (none produced by the workflow under test): closed-form geometry of the
 plans (areas, the uniform-plate radii of gyration stated in PAPER_A), the mirror
@@ -14,7 +14,9 @@ import xarray as xr
 
 from seaload.bem3d import box_barge
 from seaload.shallow import shallow_draft_3d, shallow_draft_rao
-from seaload.shallow import studies as sd
+from seaload.io import stack_cases
+from seaload.papers.a import shallow as sd
+from seaload.progress import TIMING_ATTR, without_timings
 
 G = 9.81
 
@@ -58,16 +60,6 @@ def test_paper_a_cases_geometry():
         sd.paper_a_case("F5")
 
 
-def test_omega_for_wavelength_dispersion():
-    lam = np.array([1.0, 10.0, 100.0])
-    w = sd.omega_for_wavelength(lam)
-    assert np.allclose(2 * np.pi * G / w**2, lam, rtol=1e-12)              # deep water: lambda = 2 pi g / omega^2
-    d = 5.0
-    w = sd.omega_for_wavelength(lam, water_depth=d)
-    k = 2 * np.pi / lam
-    assert np.allclose(w**2, G * k * np.tanh(k * d), rtol=1e-12)
-
-
 @pytest.fixture(scope="module")
 def f1_long_waves():
     """A-F1 barge at two long-wave frequencies, head and beam seas, coarse meshes (about 1 s)."""
@@ -86,9 +78,9 @@ def test_compare_methods_layout_and_cost(f1_long_waves):
     # unknowns: Capytaine's hull + lid panels, the 12 x 4 grid of 0.2 m plate panels, the strip's 20 panels
     assert list(ds.unknowns.values) == [body.mesh.nb_faces + body.lid_mesh.nb_faces, 12 * 4, 20]
     for m in sd.METHODS:
-        assert ds.attrs[f"{sd.TIMING_ATTR}_{m.replace(' ', '_')}"] >= 0
-    clean = sd.without_timings(ds)
-    assert not any(k.startswith(sd.TIMING_ATTR) for k in clean.attrs) and "parameters" in clean.attrs
+        assert ds.attrs[f"{TIMING_ATTR}_{m.replace(' ', '_')}"] >= 0
+    clean = without_timings(ds)
+    assert not any(k.startswith(TIMING_ATTR) for k in clean.attrs) and "parameters" in clean.attrs
     assert np.allclose(ds.wavelength_over_length * case.length, 2 * np.pi * G / ds.omega**2, rtol=1e-12)
 
 
@@ -133,9 +125,9 @@ def test_strip_needs_a_barge():
                            strip_panels=10)
 
 
-def test_combine_studies_drops_timings(f1_long_waves):
+def test_stack_cases_drops_timings(f1_long_waves):
     _, ds = f1_long_waves
-    both = sd.combine_studies({"a": ds, "b": ds})
+    both = stack_cases({"a": ds, "b": ds})
     assert both.sizes["case"] == 2 and "method" in both.RAO.dims
-    assert not any(k.startswith(sd.TIMING_ATTR) for k in both.attrs)
+    assert not any(k.startswith(TIMING_ATTR) for k in both.attrs)
     assert '"a"' in both.attrs["parameters"]

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .constants import RIGID_BODY_DOFS
+from ..constants import RIGID_BODY_DOFS
 
 LOG = logging.getLogger(__name__)
 

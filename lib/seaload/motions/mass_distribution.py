@@ -18,8 +18,8 @@ import numpy as np
 import xarray as xr
 
 from ..constants import RIGID_BODY_DOFS
-from ..motions import MassModel
-from ._faces import face_second_moments, skew
+from .faces import face_second_moments, skew
+from .rigid_body import MassModel
 
 LOG = logging.getLogger(__name__)
 

@@ -1,4 +1,4 @@
-"""Exact integrals over the plane polygonal faces of a panel mesh (private helpers).
+"""Exact integrals over the plane polygonal faces of a panel mesh (the loads and Morison models use them).
 
 Capytaine stores each face as a quadrilateral (triangles repeat their last
 vertex) and computes centres and areas from the split into the triangles

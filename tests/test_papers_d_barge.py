@@ -1,4 +1,4 @@
-"""Paper D barge workflows (seaload.bem3d.studies) against independent references.
+"""Paper D barge workflows (seaload.papers.d.barge) against independent references.
 
 References: the paper's stated radii of gyration and the MassDistribution's
 own integration of the mass; the closed-form rigid-body inertia matrix
@@ -16,7 +16,8 @@ import pytest
 cpt = pytest.importorskip("capytaine")
 
 from seaload import wavenumber  # noqa: E402
-from seaload.bem3d import studies  # noqa: E402
+from seaload.papers.d import barge as studies  # noqa: E402
+from seaload.peaks import peak  # noqa: E402
 from seaload.motions import inertia_matrix  # noqa: E402
 
 RHO, G = 1000.0, 9.81
@@ -67,7 +68,7 @@ def test_peak_is_exact_on_a_parabola():
 
     x = np.linspace(0.0, 1.0, 11)
     da = xr.DataArray(3.0 - 4.0 * (x - 0.537) ** 2, dims="omega", coords={"omega": x})
-    w, v = studies.peak(da, "omega")
+    w, v = peak(da, "omega")
     assert w == pytest.approx(0.537, abs=1e-12) and v == pytest.approx(3.0, abs=1e-12)
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from seaload.papers_numbers import STATED, Stated, compact, compare_stated, stated
+from seaload.papers.stated import STATED, Stated, compact, compare_stated, stated
 
 _S = (Stated("x", "A", "A-F0", "q", 2.0, "m", "nowhere"), Stated("y", "A", "A-F0", "r", -4.0, "1", "nowhere", "amb"))
 

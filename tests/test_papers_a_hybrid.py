@@ -1,4 +1,4 @@
-"""Paper A hybrid 3D-strip workflows (seaload.hybrid.studies) against independent references.
+"""Paper A hybrid 3D-strip workflows (seaload.papers.a.hybrid) against independent references.
 
 The hybrid itself is validated against full 3D in tests/test_hybrid.py; here
 the workflow's bookkeeping is checked: the comparison dataset against full
@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from seaload.hybrid import studies as hs
+from seaload.papers.a import hybrid as hs
+from seaload.peaks import first_peak
 
 G = 9.81
 CUBE = (40.0, 40.0, 20.0)     # A-F12 (c), L/B = 1
@@ -74,9 +75,9 @@ def test_valid_kl_and_first_peak_on_synthetic_curves():
     w = np.linspace(0.0, 4.0, 81)
     y = xr.DataArray(np.exp(-(w - 1.0) ** 2 / 0.1) + 2 * np.exp(-(w - 3.0) ** 2 / 0.1), dims="omega",
                      coords={"omega": w})
-    x0, y0 = hs.first_peak(y)
+    x0, y0 = first_peak(y)
     assert x0 == pytest.approx(1.0, abs=1e-3) and y0 == pytest.approx(1.0, abs=1e-3)   # grid step 0.05
-    x1, _ = hs.first_peak(y.isel(omega=slice(0, 15)))   # rising only: the maximum, at the end
+    x1, _ = first_peak(y.isel(omega=slice(0, 15)))   # rising only: the maximum, at the end
     assert x1 == pytest.approx(w[14])
 
 

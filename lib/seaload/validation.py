@@ -62,7 +62,7 @@ def _environment(results):
 
 
 def _directions(k, results, n_theta):
-    from ..drift.farfield import default_n_theta, horizontal_radius
+    from .drift.farfield import default_n_theta, horizontal_radius
 
     if n_theta is None:
         n_theta = default_n_theta(k, horizontal_radius(results[0].problem.body.mesh))
@@ -87,7 +87,7 @@ def kochin_functions(results, theta):
     complex ndarray, shape (len(results), len(theta))
         H(theta), dimensionless, about the origin (the phase origin of Capytaine's incident wave).
     """
-    from ..drift.farfield import kochin_elevation
+    from .drift.farfield import kochin_elevation
 
     results = list(results)
     if not results:
@@ -131,7 +131,7 @@ def haskind_excitation_force(radiation_results, wave_direction):
         dof name -> complex ndarray over ``wave_direction``: F_j, N (N m) per metre of wave amplitude, to be
         compared with Capytaine's ``excitation_force`` (Froude-Krylov plus diffraction).
     """
-    from ..drift.farfield import depth_normalisation
+    from .drift.farfield import depth_normalisation
 
     by_dof = _radiation_by_dof(radiation_results)
     if not by_dof:
@@ -162,7 +162,7 @@ def damping_from_energy_flux(radiation_results, *, n_theta=None):
         kg/s (kg m/s, kg m^2/s), index [influenced, radiating], to be compared with Capytaine's
         ``radiation_damping``.
     """
-    from ..drift.farfield import group_phase_ratio
+    from .drift.farfield import group_phase_ratio
 
     by_dof = _radiation_by_dof(radiation_results)
     if not by_dof:

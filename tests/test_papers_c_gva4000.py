@@ -1,4 +1,4 @@
-"""Paper C study helpers (seaload.structures.studies) against independent relations."""
+"""Paper C study helpers (seaload.papers.c.gva4000) against independent relations."""
 
 import numpy as np
 import pytest
@@ -8,7 +8,7 @@ from seaload import wavenumber
 from seaload.constants import RIGID_BODY_DOFS
 from seaload.loads import LOADS
 from seaload.structures import structure
-from seaload.structures import studies as st
+from seaload.papers.c import gva4000 as st
 
 
 @pytest.mark.parametrize("depth", [np.inf, 30.0])
@@ -82,7 +82,7 @@ def test_long_term_study_reduces_to_one_sea_state_in_closed_form():
     # independently by seaload.spectra (the driver goes through seaload.statistics)
     import xarray as xr
     from seaload import spectra, statistics as st
-    from seaload.structures.studies import long_term_study
+    from seaload.papers.c.gva4000 import long_term_study
 
     omega = np.linspace(0.2, 2.5, 80)
     beta = np.array([np.pi])

@@ -1,0 +1,1 @@
+"""Paper D: Kokkinowrachos & Bardis (1983), rectangular barges in restricted depth (see :mod:`seaload.papers`)."""
