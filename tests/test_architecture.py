@@ -102,12 +102,13 @@ def violations(lib=LIB):
                     for t in (node.targets if isinstance(node, ast.Assign) else [node.target]):
                         if isinstance(t, ast.Name) and t.id.startswith("PAPER_"):
                             found["paper name outside papers"].append(f"{rel}:{node.lineno} defines {t.id}")
-    found["cycle"] = [" -> ".join(c) for c in cycles(edges)]
+    found["cycle"] = [f"{', '.join(comp)} import each other, e.g. {' -> '.join(c)} "
+                      f"({', '.join(edges[x][y] for x, y in zip(c, c[1:]))})" for comp, c in cycles(edges)]
     return found, edges
 
 
 def cycles(edges):
-    """One cycle (a list of nodes, first == last) per strongly connected component of more than one node."""
+    """(members, one cycle through them: nodes, first == last) per strongly connected component of > 1 node."""
     index, low, stack, on, comps, counter = {}, {}, [], set(), [], [0]
 
     def visit(v):
@@ -144,7 +145,7 @@ def cycles(edges):
             step = next((w for w in nxt if w == start), None) or next((w for w in nxt if w not in seen), nxt[0])
             path.append(step)
             if step in seen:
-                out.append(path[path.index(step):])
+                out.append((comp, path[path.index(step):]))
                 break
             seen.add(step)
     return out
@@ -176,4 +177,5 @@ def test_the_checks_see_what_they_check(tmp_path):
                                                "seaload/high/core.py:2 takes _hidden from seaload.low.core"]
     assert sorted(found["paper name outside papers"]) == ["seaload/high/core.py:5 defines paper_y",
                                                           "seaload/low/core.py:1 defines PAPER_X"]
-    assert found["cycle"] == ["high -> low -> high"]
+    assert found["cycle"] == ["high, low import each other, e.g. high -> low -> high "
+                              "(seaload/high/core.py:1, seaload/low/core.py:4)"]

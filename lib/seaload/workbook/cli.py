@@ -5,8 +5,10 @@
     python -m seaload.workbook list
     python -m seaload.workbook run [NAMES...] [--resolution ci|paper] [--jobs N]
                                    [-p NAME VALUE ...] [--store-outputs]
+    python -m seaload.workbook compare DIR_A DIR_B [--ignore-attr NAME ...]
 
-Exit codes: 0 success, 1 a notebook failed, 2 invalid request (unknown or
+Exit codes: 0 success (``compare``: every file identical), 1 a notebook failed (``compare``: a difference),
+2 invalid request (unknown or
 ambiguous notebook, unknown parameter, ``--store-outputs`` without
 ``--resolution ci``...), 130 interrupted.
 """
@@ -15,6 +17,7 @@ import argparse
 import logging
 import sys
 
+from .compare import IGNORED_ATTRS, compare_folders, format_report
 from .discovery import NOTEBOOKS_DIR_ENV, RESOLUTIONS, list_notebooks
 from .errors import NotebookFailedError, WorkbookUsageError
 from .runner import check_jobs, plan, run_jobs, stderr_handler
@@ -38,7 +41,7 @@ def build_parser():
         prog="python -m seaload.workbook",
         description="Run the seaload workbook's notebooks with papermill.",
     )
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{run,list}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{run,list,compare}")
 
     sub.add_parser("list", parents=[common], help="list the notebooks and their parameters")
 
@@ -67,6 +70,18 @@ def build_parser():
         help="write the outputs back into notebooks/ (with --resolution ci only): refreshes what nbval compares",
     )
     run.add_argument("--build-dir", metavar="DIR", help="build folder (default: <repo>/build)")
+
+    compare = sub.add_parser(
+        "compare",
+        help="compare the datasets of two folders value by value",
+        description="For every .nc in DIR_A or DIR_B: same variables, coordinates, dimensions, attrs and values "
+                    "bit for bit (largest difference per variable otherwise). Exit code 1 on any difference.",
+    )
+    compare.add_argument("dir_a", metavar="DIR_A")
+    compare.add_argument("dir_b", metavar="DIR_B")
+    compare.add_argument("--ignore-attr", action="append", default=list(IGNORED_ATTRS), metavar="NAME",
+                         help=f"attr not compared (repeatable; always: {', '.join(IGNORED_ATTRS)})")
+    compare.add_argument("-v", "--verbose", action="store_true", help=argparse.SUPPRESS)
     return parser
 
 
@@ -160,6 +175,13 @@ def main(argv=None):
             if not notebooks:
                 raise WorkbookUsageError(f"no notebooks in {args.notebooks_dir or 'the notebooks folder'}")
             print(format_listing(notebooks))
+        elif args.command == "compare":
+            try:
+                results = compare_folders(args.dir_a, args.dir_b, ignored_attrs=tuple(args.ignore_attr))
+            except ValueError as exc:
+                raise WorkbookUsageError(str(exc)) from exc
+            print(format_report(results, tuple(args.ignore_attr)))
+            return 0 if all(r.identical for r in results) else 1
         else:
             _run(args)
     except WorkbookUsageError as exc:
