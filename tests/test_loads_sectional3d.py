@@ -15,9 +15,6 @@ cpt = pytest.importorskip("capytaine")
 
 from seaload.loads import (  # noqa: E402
     Cut,
-    MassDistribution,
-    PointMass,
-    SegmentMass,
     internal_load_components,
     internal_loads,
     restoring_stiffness,
@@ -25,7 +22,7 @@ from seaload.loads import (  # noqa: E402
     solve_pressures,
     split_mesh,
 )
-from seaload.motions import MassModel, hydrostatic_stiffness, rao  # noqa: E402
+from seaload.motions import MassDistribution, MassModel, PointMass, SegmentMass, hydrostatic_stiffness, rao  # noqa: E402
 
 L, B, H = 12.0, 4.0, 1.0
 RHO, G = 1000.0, 9.81
