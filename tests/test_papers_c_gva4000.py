@@ -37,16 +37,6 @@ def test_paper_c_coefficients_by_hand():
     np.testing.assert_allclose(out.load_coefficient.sel(load="My"), 3e6 / (rg * b * length**2), rtol=1e-12)
 
 
-def test_peak_wavelength_ratio_recovers_a_parabola_vertex_in_log():
-    # y = 1 - (ln x - ln 0.64)^2 on a coarse geometric grid: the three-point parabola is exact (1e-9, round-off)
-    ratio = np.geomspace(0.3, 8.0, 25)
-    y = 1.0 - (np.log(ratio) - np.log(0.64)) ** 2
-    da = xr.DataArray(y, dims="omega", coords={"wavelength_over_L": ("omega", ratio)})
-    assert st.peak_wavelength_ratio(da) == pytest.approx(0.64, rel=1e-9)
-    # a window that excludes the maximum returns the window's own largest value (its edge)
-    assert st.peak_wavelength_ratio(da, lambda_over_L_range=(1.0, 8.0)) == pytest.approx(ratio[ratio >= 1.0][0])
-
-
 def test_short_term_study_of_a_constant_load():
     # constant |F|: R_s = Hs |F| sqrt(fraction of the sea's variance on the grid) (closed form of
     # significant_response_curve, tests/test_spectra_curve.py); 1e-12: identity on the same grid

@@ -23,7 +23,7 @@ Strip theory (papers B, C, D)
 Morison (paper B)
     morison_model (:mod:`seaload.morison`).
 Motions, loads, drift
-    MassModel, rao (:mod:`seaload.motions`); sectional loads in :mod:`seaload.loads`; mean_drift_force
+    MassModel, rao (:mod:`seaload.motions`, with ``MassDistribution``); sectional loads in :mod:`seaload.loads`; mean_drift_force
     (:mod:`seaload.drift`).
 Structures of the papers
     structure (:mod:`seaload.structures`: MSV, Simon Stevin, SWATH, GVA 4000).

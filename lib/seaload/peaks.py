@@ -3,11 +3,13 @@
 :func:`peak` reads the largest value of a curve and where it is; :func:`first_peak` the first local maximum
 (a curve with several resonances).  Both refine the grid maximum by the vertex of the parabola through it and
 its two neighbours, on a uniform grid only (on a non-uniform one the grid point is returned).
+:func:`log_peak` reads where a curve on a geometric grid (wavelength ratios) peaks, with the parabola in
+log x.
 """
 
 import numpy as np
 
-__all__ = ["peak", "first_peak"]
+__all__ = ["peak", "first_peak", "log_peak"]
 
 
 def peak(da, dim):
@@ -49,3 +51,46 @@ def first_peak(da, dim="omega"):
     if inner.size == 0:
         return peak(da, dim)
     return peak(da.isel({dim: slice(0, inner[0] + 2)}), dim)
+
+
+def log_peak(x, y, lo=None, hi=None):
+    """Abscissa of the largest ``y`` with ``lo <= x <= hi``, refined by a parabola in log x.
+
+    The grid maximum is refined with the parabola through it and its two neighbours in log x (exact for a
+    peak that is parabolic in log x, as on the geometric wavelength grids of papers B and C); at the ends of
+    the window, or where the parabola is not concave, the grid abscissa is returned.
+
+    Parameters
+    ----------
+    x : array_like
+        Abscissae > 0 (any order), e.g. lambda / L.
+    y : array_like
+        Values at ``x`` (NaN ignored).
+    lo, hi : float, optional
+        Window on ``x`` (inclusive).
+
+    Returns
+    -------
+    float
+        The abscissa of the peak, in the units of ``x``.
+    """
+    r = np.asarray(x, float)
+    y = np.asarray(y, float)
+    order = np.argsort(r)
+    r, y = r[order], y[order]
+    keep = np.ones(len(r), bool)
+    if lo is not None:
+        keep &= r >= lo
+    if hi is not None:
+        keep &= r <= hi
+    r, y = r[keep], y[keep]
+    if len(r) == 0:
+        raise ValueError("no point of the curve in the window")
+    i = int(np.nanargmax(y))
+    if i == 0 or i == len(r) - 1:
+        return float(r[i])
+    x = np.log(r[i - 1:i + 2])
+    c = np.polyfit(x, y[i - 1:i + 2], 2)
+    if c[0] >= 0:
+        return float(r[i])
+    return float(np.exp(np.clip(-c[1] / (2 * c[0]), x[0], x[2])))

@@ -87,6 +87,7 @@ from ..loads import solve_pressures, split_mesh
 from ..loads import strip as strip_loads
 from ..morison import iterate_drag_linearisation, morison_model, sectional_loads, split_force_simplified
 from ..motions import MassDistribution, PointMass, rao as solve_rao
+from ..peaks import log_peak
 from ..strip import strip_theory
 from .models import Swath
 
@@ -499,27 +500,7 @@ def split_force_eq11(structure, omega, *, cm=2.0, water_depth=np.inf):
 def peak_wavelength_ratio(curve, lo=None, hi=None):
     """lambda / L of the largest value of ``curve`` (on ``omega``, with ``wavelength_over_L``) in [lo, hi].
 
-    The grid maximum is refined with a parabola through it and its two
-    neighbours in log(lambda / L) (exact for a locally parabolic peak; at the
-    ends of the window the grid value is returned).
+    :func:`seaload.peaks.log_peak` on the curve's ``wavelength_over_L``: the grid maximum refined with a
+    parabola through it and its two neighbours in log(lambda / L) (at the ends of the window the grid value).
     """
-    r = np.asarray(curve.wavelength_over_L.values, float)
-    y = np.asarray(curve.values, float)
-    order = np.argsort(r)
-    r, y = r[order], y[order]
-    keep = np.ones(len(r), bool)
-    if lo is not None:
-        keep &= r >= lo
-    if hi is not None:
-        keep &= r <= hi
-    r, y = r[keep], y[keep]
-    if len(r) == 0:
-        raise ValueError("no point of the curve in the window")
-    i = int(np.nanargmax(y))
-    if i == 0 or i == len(r) - 1:
-        return float(r[i])
-    x = np.log(r[i - 1:i + 2])
-    c = np.polyfit(x, y[i - 1:i + 2], 2)
-    if c[0] >= 0:
-        return float(r[i])
-    return float(np.exp(np.clip(-c[1] / (2 * c[0]), x[0], x[2])))
+    return log_peak(curve.wavelength_over_L.values, curve.values, lo, hi)

@@ -15,7 +15,7 @@ on twin hull semisubmersibles* (the workbook's paper C; CASES.md §C):
   B's two assumptions and paper C's opposed motion potentials, against the
   directly integrated pressure (:func:`seaload.sections.split.diffraction_split`);
 * :func:`combine_paper_c` -- one dataset for disk;
-* :func:`key_numbers`, :func:`eq11_ratio`, :func:`peak_wavelength_ratio` -- the checked numbers
+* :func:`key_numbers`, :func:`eq11_ratio` -- the checked numbers
   (paper C's validation hooks, CASES.md C.6);
 * :func:`study_panels`, :func:`short_term_panels`, :func:`section_panels`, :func:`panel_figure` -- figures.
 
@@ -56,7 +56,7 @@ from ...structures.models import structure as build_structure
 LOG = logging.getLogger(__name__)
 
 __all__ = ["PAPER_C_NAMES", "omega_for_wavelength_ratio", "paper_c_coefficients", "gva4000_study",
-           "short_term_study", "section_split_study", "combine_paper_c", "peak_wavelength_ratio", "panel_figure",
+           "short_term_study", "section_split_study", "combine_paper_c", "panel_figure",
            "CURVE_STYLES", "FIGURES", "study_panels", "short_term_panels", "section_panels", "key_numbers",
            "eq11_ratio", "eq11_inertia_coefficient", "long_term_study", "long_term_figure"]
 
@@ -457,28 +457,6 @@ def combine_paper_c(draughts, section=None, short_term=None):
     return finalize_dataset(merged, parameters=parameters, method=method)
 
 
-def peak_wavelength_ratio(da, *, lambda_over_L_range=None):
-    """lambda/L of the maximum of ``da`` (on ``omega`` with a ``wavelength_over_L`` coordinate).
-
-    The grid maximum, refined by the vertex of the parabola through it and its two neighbours in
-    log(lambda/L) (the grids of :func:`gva4000_study` are geometric in lambda/L).
-    """
-    x = np.log(da["wavelength_over_L"].values)
-    y = np.asarray(da.values, float)
-    keep = np.ones_like(x, bool)
-    if lambda_over_L_range is not None:
-        lo, hi = np.log(lambda_over_L_range[0]), np.log(lambda_over_L_range[1])
-        keep = (x >= lo) & (x <= hi)
-    order = np.argsort(x[keep])
-    x, y = x[keep][order], y[keep][order]
-    i = int(np.argmax(y))
-    if 0 < i < len(x) - 1:
-        coef = np.polyfit(x[i - 1:i + 2] - x[i], y[i - 1:i + 2], 2)
-        if coef[0] < 0:
-            return float(np.exp(x[i] - coef[1] / (2 * coef[0])))
-    return float(np.exp(x[i]))
-
-
 def _style(name):
     style = dict(CURVE_STYLES.get(str(name), {"label": str(name)}))
     return style
@@ -524,7 +502,7 @@ def key_numbers(operational, transit):
     """
     beam = int(np.argmin(abs(transit.beta.values - 90)))
     sway = transit.motion.sel(radiating_dof="Sway").isel(wave_direction=beam)
-    peaks = {m: peak_wavelength_ratio(sway.sel({"method": m}), lambda_over_L_range=(0.4, 1.0))
+    peaks = {m: compare.peak_wavelength_ratio(sway.sel({"method": m}), 0.4, 1.0)
              for m in ("strip_exact", "3d") if m in transit.method.values}
     near = int(np.argmin(abs(np.log(transit.wavelength_over_L.values / peaks["strip_exact"]))))
     f2 = transit.load_coefficient.sel(load="Fy").isel(wave_direction=beam, omega=near)
