@@ -17,7 +17,6 @@ import argparse
 import logging
 import sys
 
-from .compare import IGNORED_ATTRS, compare_folders, format_report
 from .discovery import NOTEBOOKS_DIR_ENV, RESOLUTIONS, list_notebooks
 from .errors import NotebookFailedError, WorkbookUsageError
 from .runner import check_jobs, plan, run_jobs, stderr_handler
@@ -79,8 +78,9 @@ def build_parser():
     )
     compare.add_argument("dir_a", metavar="DIR_A")
     compare.add_argument("dir_b", metavar="DIR_B")
-    compare.add_argument("--ignore-attr", action="append", default=list(IGNORED_ATTRS), metavar="NAME",
-                         help=f"attr not compared (repeatable; always: {', '.join(IGNORED_ATTRS)})")
+    compare.add_argument("--ignore-attr", action="append", default=[], metavar="NAME",
+                         help="attr not compared (repeatable), besides the provenance attrs of "
+                              "seaload.workbook.compare.IGNORED_ATTRS")
     compare.add_argument("-v", "--verbose", action="store_true", help=argparse.SUPPRESS)
     return parser
 
@@ -176,11 +176,14 @@ def main(argv=None):
                 raise WorkbookUsageError(f"no notebooks in {args.notebooks_dir or 'the notebooks folder'}")
             print(format_listing(notebooks))
         elif args.command == "compare":
+            from .compare import IGNORED_ATTRS, compare_folders, format_report   # numpy, xarray: only here
+
+            ignored = IGNORED_ATTRS + tuple(args.ignore_attr)
             try:
-                results = compare_folders(args.dir_a, args.dir_b, ignored_attrs=tuple(args.ignore_attr))
+                results = compare_folders(args.dir_a, args.dir_b, ignored_attrs=ignored)
             except ValueError as exc:
                 raise WorkbookUsageError(str(exc)) from exc
-            print(format_report(results, tuple(args.ignore_attr)))
+            print(format_report(results, ignored))
             return 0 if all(r.identical for r in results) else 1
         else:
             _run(args)
