@@ -29,7 +29,7 @@ Structures of the papers
     structure (:mod:`seaload.structures`: MSV, Simon Stevin, SWATH, GVA 4000).
 Frequency grids and peaks
     resolve_peaks, peak_resolution (:mod:`seaload.grids`: refine a study's grid until every peak is resolved);
-    :mod:`seaload.peaks` (``peak``, ``first_peak``: where a sampled curve peaks).
+    :mod:`seaload.peaks` (``peak``, ``first_peak``, ``log_peak``: where a sampled curve peaks).
 Long-term statistics (beyond paper C)
     scatter_diagram, north_atlantic_scatter, sea_state_statistics, long_term_exceedance, level_at_exceedance,
     return_level, environmental_contour, contour_extremes (:mod:`seaload.statistics`).

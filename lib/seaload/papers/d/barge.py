@@ -307,7 +307,10 @@ def _built_body(barge, panel_size, symmetric):
 
 
 def omega_from_ka(ka, half_beam, water_depth=np.inf, g=PAPER_D["g"]):
-    """Angular frequency (rad/s) of the waves of wavenumber k = ka / a in depth d: omega^2 = g k tanh(kd)."""
+    """Angular frequency (rad/s) of the waves of wavenumber k = ka / a in depth d: omega^2 = g k tanh(kd).
+
+    Paper D's abscissa ka (a the half-beam) through :func:`seaload.waves.angular_frequency`.
+    """
     return angular_frequency(np.asarray(ka, float) / half_beam, water_depth, g)
 
 
