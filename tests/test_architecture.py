@@ -4,7 +4,8 @@ ARCHITECTURE.md draws the layers: constants / waves at the bottom, the physics s
 papers (``seaload.papers``) on top, the notebooks above the library.  These tests fail when
 
 * a module outside ``seaload.papers`` imports ``seaload.papers`` (the papers are the top layer);
-* a module imports an underscore-prefixed module or name from another subpackage (private stays private);
+* a module imports an underscore-prefixed module or name from another subpackage, or reads an underscore-prefixed
+  attribute of a module of another subpackage it imported (``bem._solve``): private stays private;
 * a ``paper_*`` function or a ``PAPER_*`` table is defined outside ``seaload.papers``;
 * two subpackages import each other, directly or through others, at module level or inside a function.
 
@@ -37,25 +38,32 @@ def subpackage(module):
     return parts[1] if parts[0] == ROOT and len(parts) > 1 else None
 
 
+def _package(path, lib):
+    module = module_name(path, lib)
+    return module if path.name == "__init__.py" else module.rpartition(".")[0]
+
+
+def _resolve(node, package):
+    """Absolute module of an ``ImportFrom`` node in ``package`` (relative levels resolved)."""
+    if not node.level:
+        return node.module
+    base = package.split(".")
+    return ".".join(base[:len(base) - node.level + 1] + ([node.module] if node.module else []))
+
+
 def imports(path, lib=LIB):
     """Every import of one file, module level and inside functions: (line, target module, names).
 
     Relative imports are resolved against the file's package; ``from seaload import x`` (or
     ``from .. import x``) yields the target ``seaload.x`` per name, since those names are modules.
     """
-    module = module_name(path, lib)
-    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    package = _package(path, lib)
     out = []
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
         if isinstance(node, ast.Import):
             out += [(node.lineno, a.name, ()) for a in node.names]
         elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.split(".")
-                base = base[:len(base) - node.level + 1]
-                target = ".".join(base + ([node.module] if node.module else []))
-            else:
-                target = node.module
+            target = _resolve(node, package)
             names = tuple(a.name for a in node.names)
             if target == ROOT:        # the names are modules, except dunders such as __version__
                 out += [(node.lineno, f"{ROOT}.{n}", ()) for n in names if not n.startswith("__")]
@@ -63,6 +71,31 @@ def imports(path, lib=LIB):
             else:
                 out.append((node.lineno, target, names))
     return out
+
+
+def is_module(name, lib=LIB):
+    """True if the dotted ``name`` is a module or package of the library below ``lib``."""
+    path = lib.joinpath(*name.split("."))
+    return path.with_suffix(".py").is_file() or (path / "__init__.py").is_file()
+
+
+def private_attributes(path, lib=LIB):
+    """(line, module, attribute) of every ``alias._name`` read where ``alias`` is an imported library module."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    aliases, package = {}, _package(path, lib)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            target = _resolve(node, package)
+            for a in node.names:
+                if is_module(f"{target}.{a.name}", lib):
+                    aliases[a.asname or a.name] = f"{target}.{a.name}"
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.asname and is_module(a.name, lib):
+                    aliases[a.asname] = a.name
+    return [(node.lineno, aliases[node.value.id], node.attr) for node in ast.walk(tree)
+            if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases
+            and _private(node.attr)]
 
 
 def library_files(lib=LIB):
@@ -92,6 +125,9 @@ def violations(lib=LIB):
                 if private:
                     found["private import"].append(f"{rel}:{line} takes {', '.join(private)} from {target}")
                 edges.setdefault(here, {}).setdefault(there, f"{rel}:{line}")
+        for line, target, attr in private_attributes(path, lib):
+            if here is not None and subpackage(target) != here:
+                found["private import"].append(f"{rel}:{line} reads {attr} of {target}")
         if here != TOP:
             tree = ast.parse(path.read_text(encoding="utf-8"))
             for node in ast.walk(tree):
@@ -169,12 +205,14 @@ def test_the_checks_see_what_they_check(tmp_path):
     (pkg / "low" / "_private.py").write_text("x = 1\n")
     (pkg / "low" / "core.py").write_text("PAPER_X = {}\n\ndef f():\n    from ..high import g\n")
     (pkg / "high" / "core.py").write_text("from ..low import _private\nfrom ..low.core import _hidden\n"
-                                          "from ..low import core\n\ndef paper_y():\n    from .. import papers\n")
+                                          "from ..low import core\n\ndef paper_y():\n    from .. import papers\n"
+                                          "    return core._hidden\n")
     (pkg / "papers" / "a.py").write_text("import numpy\n\nPAPER_OK = {}\n\ndef paper_ok():\n    pass\n")
     found, edges = violations(tmp_path)
     assert found["imports the papers"] == ["seaload/high/core.py:6 imports seaload.papers"]
     assert sorted(found["private import"]) == ["seaload/high/core.py:1 takes _private from seaload.low",
-                                               "seaload/high/core.py:2 takes _hidden from seaload.low.core"]
+                                               "seaload/high/core.py:2 takes _hidden from seaload.low.core",
+                                               "seaload/high/core.py:7 reads _hidden of seaload.low.core"]
     assert sorted(found["paper name outside papers"]) == ["seaload/high/core.py:5 defines paper_y",
                                                           "seaload/low/core.py:1 defines PAPER_X"]
     assert found["cycle"] == ["high, low import each other, e.g. high -> low -> high "

@@ -220,13 +220,13 @@ def test_sections_solved_once(monkeypatch):
     from seaload.sections import bem
 
     calls = []
-    original = bem._radiation_and_diffraction  # the per-frequency solve (checked once per section)
+    original = bem.radiation_and_diffraction_unchecked  # the per-frequency solve (checked once per section)
 
     def counting(*args, **kwargs):
         calls.append(1)
         return original(*args, **kwargs)
 
-    monkeypatch.setattr(bem, "_radiation_and_diffraction", counting)
+    monkeypatch.setattr(bem, "radiation_and_diffraction_unchecked", counting)
     a, b = rectangle(10.0, 4.0, n_panels=20), rectangle(10.0, 4.0, n_panels=20)  # equal but distinct objects
     hull = StripHull([Strip(-20.0, 0.0, a), Strip(0.0, 20.0, b)])
     strip_theory(hull, [0.7, 0.9], [0.0])

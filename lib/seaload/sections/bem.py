@@ -405,7 +405,7 @@ def solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     _normal_velocity(section, normal_velocity)  # input errors before the resolution warning
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
-    return _solve(section, omega, normal_velocity, g=g)
+    return solve_unchecked(section, omega, normal_velocity, g=g)
 
 
 def _normal_velocity(section, normal_velocity):
@@ -418,7 +418,7 @@ def _normal_velocity(section, normal_velocity):
     return V
 
 
-def _solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
+def solve_unchecked(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     """:func:`solve` of a PanelSection without the panelling check (callers that checked it once)."""
     V = _normal_velocity(section, normal_velocity)
     S, lu = _factorize(section, omega, g)
@@ -528,10 +528,10 @@ def radiation_and_diffraction(
     _check_reference_point(reference_point)
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
-    return _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+    return radiation_and_diffraction_unchecked(section, omega, rho=rho, g=g, reference_point=reference_point)
 
 
-def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0)):
+def radiation_and_diffraction_unchecked(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0)):
     """:func:`radiation_and_diffraction` of a PanelSection without the panelling check (callers that checked it)."""
     rho = _check_positive(rho, "rho (kg/m^3)")
     g = _check_positive(g, "g (m/s^2)")

@@ -94,7 +94,7 @@ def _solve_one_bem(contours, omega, water_depth, rho, g, reference_point, remova
     from . import bem
 
     section = bem._cached_section(contours, water_depth, removal)  # checked once by solve_section
-    r = bem._radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+    r = bem.radiation_and_diffraction_unchecked(section, omega, rho=rho, g=g, reference_point=reference_point)
     return {
         "added_mass": r["added_mass"],
         "radiation_damping": r["radiation_damping"],

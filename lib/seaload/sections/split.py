@@ -37,7 +37,7 @@ import numpy as np
 
 from ..constants import DEFAULTS
 from ..waves import airy_waves_potential, airy_waves_velocity
-from .bem import _cached_section, _check_positive, panel_gauss_points, _radiation_and_diffraction, _solve, rigid_body_normals
+from .bem import _cached_section, _check_positive, panel_gauss_points, radiation_and_diffraction_unchecked, solve_unchecked, rigid_body_normals
 from .geometry import check_panelling
 
 SPLITS = ("even", "integrand", "opposed", "one_pontoon")
@@ -183,7 +183,7 @@ def diffraction_split(section, omega, wave_direction=np.pi / 2, *, water_depth=n
                         g=_check_positive(g, "g (m/s^2)"), name=name)
     # rigid modes, opposed modes, port hull alone (paper B eq. A29)
     velocities = np.concatenate([nmodes, nmodes * sign[:, None], nmodes * (sign[:, None] > 0)], axis=1)
-    sol = _solve(section, omega, velocities, g=g)
+    sol = solve_unchecked(section, omega, velocities, g=g)
     psi, sigma, alone = sol.potential[:, :3], sol.potential[:, 3:6], sol.potential[:, 6:]
     phi0_n, dphi0_dn = incident_on_contour(section, omega, beta, g=g, reference_point=reference_point)
     hid = section.hull_index[section.body]
@@ -201,7 +201,7 @@ def diffraction_split(section, omega, wave_direction=np.pi / 2, *, water_depth=n
     ])
     direct = None
     if np.isclose(np.sin(beta), 1.0, rtol=0.0, atol=1e-12):
-        r = _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+        r = radiation_and_diffraction_unchecked(section, omega, rho=rho, g=g, reference_point=reference_point)
         direct = r["diffraction_force_per_hull"][order]
     return {
         "splits": SPLITS,

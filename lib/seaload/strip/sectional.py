@@ -157,14 +157,14 @@ def _one_section(section, omega, beta, depth, rho, g, yr, zr, removal, k_max):
     # per-hull radiation: the rigid-body normal velocity on hull h only (Ogilvie; paper B eqs. A29-A34)
     per_hull_velocity = (bem.rigid_body_normals(ps, (yr, zr))[:, None, :] * onehot.T[:, :, None]).reshape(len(hid), -1)
     for i, w in enumerate(omega):
-        r = bem._radiation_and_diffraction(ps, w, rho=rho, g=g, reference_point=(yr, zr))
+        r = bem.radiation_and_diffraction_unchecked(ps, w, rho=rho, g=g, reference_point=(yr, zr))
         out["added_mass"][i] = r["added_mass"]
         out["radiation_damping"][i] = r["radiation_damping"]
         out["beam_sea_diffraction_force"][i] = r["diffraction_force"]
         out["hull_added_mass"][i] = r["added_mass_per_hull"]
         out["hull_radiation_damping"][i] = r["radiation_damping_per_hull"]
         phi_r = r["radiation_potential"]
-        phi_h = phi_r[:, None, :] if nh == 1 else bem._solve(ps, w, per_hull_velocity, g=g).potential.reshape(-1, nh, 3)
+        phi_h = phi_r[:, None, :] if nh == 1 else bem.solve_unchecked(ps, w, per_hull_velocity, g=g).potential.reshape(-1, nh, 3)
         for j, b in enumerate(beta):
             p, v = _incident(q, w, b, depth, g)
             pm, vm = _incident(q, w, b, depth, g, mirror=True)
