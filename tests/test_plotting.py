@@ -35,11 +35,11 @@ def test_shared_legend_without_labels_is_none():
 
 
 def test_round_off_panel_is_drawn_as_zero_and_methods_use_one_vocabulary():
-    from seaload.papers.d.barge import plot_panels
+    from seaload.plotting import curve_panels
 
     big = xr.concat([_curve(1.0), _curve(0.8)], dim=xr.DataArray(["far_field", "near_field"], dims="drift_method"))
     tiny = 1e-9 * big                               # a component that vanishes by symmetry: solver round-off
-    fig, axes = plot_panels([("f1", big), ("f6", tiny)], x="omega", style="drift_method", ncols=2)
+    fig, axes = curve_panels([("f1", big), ("f6", tiny)], x="omega", style="drift_method", ncols=2)
     assert axes[1].get_title() == "f6 = 0 (round-off)" and axes[0].get_title() == "f1"
     assert all(np.all(line.get_ydata() == 0) for line in axes[1].get_lines())
     assert not any(np.all(line.get_ydata() == 0) for line in axes[0].get_lines())

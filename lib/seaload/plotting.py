@@ -10,6 +10,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+import xarray as xr
 
 from . import paths
 from .io.atomic import atomic_write
@@ -218,3 +219,99 @@ def family_panels(ds, pairs, x, *, family, style, ncols=4, xlabel=None, family_l
         ax.set_visible(False)
     shared_legend(fig, axes)
     return fig, axes
+
+
+#: line styles of the methods and drift routes in :func:`curve_panels`
+CURVE_STYLES = {
+    "3d": {"linestyle": "-"},
+    "strip": {"linestyle": "--"},
+    "far_field": {"linestyle": "-"},
+    "near_field": {"linestyle": "none", "marker": "o", "markersize": 3},
+    "middle_field": {"linestyle": "none", "marker": "x", "markersize": 4},
+}
+
+
+#: legend names of those values: one vocabulary across the workbook's figures (:data:`seaload.plotting.METHOD_STYLES`)
+CURVE_LABELS = {"3d": "3D", "strip": "strip", "far_field": "far field", "near_field": "near field",
+                "middle_field": "middle field"}
+
+#: A panel whose largest value is below this fraction of the figure's largest is drawn as zero: it vanishes by
+#: symmetry and what the solver returns there is round-off (|f6| of a square barge at 45 deg: 1e-7 of |f1|).
+ROUND_OFF_FRACTION = 1e-6
+
+
+def curve_panels(panels, *, x, family=None, family_label=None, style=None, ncols=3, xlabel=None):
+    """A grid of curve panels: one colour per ``family`` value, one line style per ``style`` value.
+
+    Parameters
+    ----------
+    panels : list of (title, DataArray) or (title, DataArray, reference)
+        Each DataArray (real) has dimension ``x`` and optionally ``family``
+        and ``style``.  A ``reference`` (e.g. a long-wave limit) is a DataArray along ``x``
+        (and optionally ``family``) drawn as thin dotted lines in the family's colour, labelled by its
+        ``long_name`` attribute.
+    x : str
+        Abscissa dimension (e.g. ``"omega"`` or ``"ka"``).
+    family : str, optional
+        Drawn as colours: a dimension, or a 1-D coordinate along one.
+    style : str, optional
+        Dimension drawn as line styles (:data:`CURVE_STYLES`).
+    """
+    n = len(panels)
+    ncols = min(ncols, n)
+    nrows = int(np.ceil(n / ncols))
+    fig, axes = figure(nrows, ncols, width=3.4 * ncols, height=2.7 * nrows, squeeze=False)
+    axes = axes.ravel()
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    scale = max(float(np.nanmax(np.abs(p[1].values))) if np.isfinite(p[1].values).any() else 0.0 for p in panels)
+    ylabels = []
+    for ax, (title, da, *reference) in zip(axes, panels):
+        if np.isfinite(da.values).any() and float(np.nanmax(np.abs(da.values))) < ROUND_OFF_FRACTION * scale:
+            da = xr.zeros_like(da).where(np.isfinite(da))
+            title = f"{title} = 0 (round-off)"
+        styles = da[style].values if style and style in da.dims else [None]
+        # the family may be a dimension or a 1-D coordinate along one (e.g. d/a along water_depth)
+        family_dim = None
+        if family and family in da.coords:
+            family_dim = family if family in da.dims else da[family].dims[0]
+        families = da[family].values if family_dim else [None]
+        for si, s in enumerate(styles):
+            for fi, f in enumerate(families):
+                sub = da if s is None else da.sel({style: s})
+                if family_dim:
+                    sub = sub.isel({family_dim: fi})
+                if sub.dims != (x,):
+                    raise ValueError(f"panel {title!r}: curves must be 1-D along {x!r}, got dims {sub.dims}")
+                lab = None
+                if si == 0 and f is not None:
+                    lab = f"{family_label or family} = {f:g}"
+                if fi == 0 and s is not None:
+                    name = CURVE_LABELS.get(str(s), str(s))
+                    lab = f"{lab}, {name}" if lab else name
+                ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
+                        **CURVE_STYLES.get(str(s), {}))
+        for ref in reference:
+            _plot_reference(ax, ref, x, family_dim, colours)
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel(xlabel or x)
+        ylabels.append(label(da) if da.attrs.get("long_name") else "")
+    if len(set(ylabels)) == 1 and ylabels[0]:       # one quantity in every panel: its definition once
+        fig.supylabel(ylabels[0], fontsize=8)
+    else:
+        for ax, text in zip(axes, ylabels):
+            ax.set_ylabel(text, fontsize=8)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    shared_legend(fig, axes)
+    return fig, axes
+
+
+def _plot_reference(ax, ref, x, family_dim, colours):
+    """Dotted reference curves (one per family value when ``ref`` has the family dimension); the first line."""
+    label = ref.attrs.get("long_name", "reference")
+    if family_dim and family_dim in ref.dims:
+        lines = [ax.plot(ref.isel({family_dim: fi})[x].values, ref.isel({family_dim: fi}).values, ":", lw=1.0,
+                         color=colours[fi % len(colours)], label=label if fi == 0 else None)[0]
+                 for fi in range(ref.sizes[family_dim])]
+        return lines[0]
+    return ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)[0]
