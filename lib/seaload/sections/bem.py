@@ -405,7 +405,7 @@ def solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     _normal_velocity(section, normal_velocity)  # input errors before the resolution warning
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
-    return _solve(section, omega, normal_velocity, g=g)
+    return solve_unchecked(section, omega, normal_velocity, g=g)
 
 
 def _normal_velocity(section, normal_velocity):
@@ -418,7 +418,7 @@ def _normal_velocity(section, normal_velocity):
     return V
 
 
-def _solve(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
+def solve_unchecked(section, omega, normal_velocity, *, g=DEFAULTS["g"]):
     """:func:`solve` of a PanelSection without the panelling check (callers that checked it once)."""
     V = _normal_velocity(section, normal_velocity)
     S, lu = _factorize(section, omega, g)
@@ -450,7 +450,7 @@ def _cached_section(hulls, water_depth, irregular_frequency_removal, lid_panels=
     return sec
 
 
-def _panel_gauss(section, n=6):
+def panel_gauss_points(section, n=6):
     x, w = np.polynomial.legendre.leggauss(n)
     t = 0.5 * (x + 1)
     s = section.body
@@ -528,10 +528,10 @@ def radiation_and_diffraction(
     _check_reference_point(reference_point)
     check_panelling(section.hulls, _check_positive(omega, "omega (rad/s)"), section.water_depth,
                     g=_check_positive(g, "g (m/s^2)"))
-    return _radiation_and_diffraction(section, omega, rho=rho, g=g, reference_point=reference_point)
+    return radiation_and_diffraction_unchecked(section, omega, rho=rho, g=g, reference_point=reference_point)
 
 
-def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0)):
+def radiation_and_diffraction_unchecked(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULTS["g"], reference_point=(0.0, 0.0)):
     """:func:`radiation_and_diffraction` of a PanelSection without the panelling check (callers that checked it)."""
     rho = _check_positive(rho, "rho (kg/m^3)")
     g = _check_positive(g, "g (m/s^2)")
@@ -550,7 +550,7 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
     beta = np.pi / 2
     vel0 = airy_waves_velocity(0.0, mid[:, 0], mid[:, 1], omega, beta, d, g)
     dphi0_dn = vel0[:, 1] * nrm[:, 0] + vel0[:, 2] * nrm[:, 1]
-    q, wl = _panel_gauss(section)
+    q, wl = panel_gauss_points(section)
     phi0_q = airy_waves_potential(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
     vel0_q = airy_waves_velocity(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
     dphi0_dn_q = vel0_q[..., 1] * nrm[:, 0:1] + vel0_q[..., 2] * nrm[:, 1:2]

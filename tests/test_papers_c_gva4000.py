@@ -1,4 +1,4 @@
-"""Paper C study helpers (seaload.structures.studies) against independent relations."""
+"""Paper C study helpers (seaload.papers.c.gva4000) against independent relations."""
 
 import numpy as np
 import pytest
@@ -8,7 +8,7 @@ from seaload import wavenumber
 from seaload.constants import RIGID_BODY_DOFS
 from seaload.loads import LOADS
 from seaload.structures import structure
-from seaload.structures import studies as st
+from seaload.papers.c import gva4000 as st
 
 
 @pytest.mark.parametrize("depth", [np.inf, 30.0])
@@ -35,16 +35,6 @@ def test_paper_c_coefficients_by_hand():
     np.testing.assert_allclose(out.load_coefficient.sel(load="Fy"), 3e6 / (rg * b * length), rtol=1e-12)
     np.testing.assert_allclose(out.load_coefficient.sel(load="Mx"), 3e6 / (rg * b * b * length), rtol=1e-12)
     np.testing.assert_allclose(out.load_coefficient.sel(load="My"), 3e6 / (rg * b * length**2), rtol=1e-12)
-
-
-def test_peak_wavelength_ratio_recovers_a_parabola_vertex_in_log():
-    # y = 1 - (ln x - ln 0.64)^2 on a coarse geometric grid: the three-point parabola is exact (1e-9, round-off)
-    ratio = np.geomspace(0.3, 8.0, 25)
-    y = 1.0 - (np.log(ratio) - np.log(0.64)) ** 2
-    da = xr.DataArray(y, dims="omega", coords={"wavelength_over_L": ("omega", ratio)})
-    assert st.peak_wavelength_ratio(da) == pytest.approx(0.64, rel=1e-9)
-    # a window that excludes the maximum returns the window's own largest value (its edge)
-    assert st.peak_wavelength_ratio(da, lambda_over_L_range=(1.0, 8.0)) == pytest.approx(ratio[ratio >= 1.0][0])
 
 
 def test_short_term_study_of_a_constant_load():
@@ -82,7 +72,7 @@ def test_long_term_study_reduces_to_one_sea_state_in_closed_form():
     # independently by seaload.spectra (the driver goes through seaload.statistics)
     import xarray as xr
     from seaload import spectra, statistics as st
-    from seaload.structures.studies import long_term_study
+    from seaload.papers.c.gva4000 import long_term_study
 
     omega = np.linspace(0.2, 2.5, 80)
     beta = np.array([np.pi])

@@ -37,13 +37,14 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from ..constants import DEFAULTS, RIGID_BODY_DOFS
-from ..io import combined_provenance, finalize_dataset
-from ..progress import progress
-from ..motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
-from ..waves import wavenumber
-from .bodies import box_barge
-from .solve import MAX_PANEL_OVER_CLEARANCE, MIN_KD, check_kd, make_solver, solve_body
+from ...constants import DEFAULTS, RIGID_BODY_DOFS
+from ...io import combined_provenance, finalize_dataset
+from ...progress import progress
+from ...motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
+from ...peaks import peak
+from ...waves import angular_frequency, wavenumber
+from ...bem3d.bodies import box_barge
+from ...bem3d.solve import MAX_PANEL_OVER_CLEARANCE, MIN_KD, check_kd, make_solver, solve_body
 
 LOG = logging.getLogger(__name__)
 
@@ -64,7 +65,6 @@ __all__ = [
     "depth_series",
     "design_chart_panels",
     "peak",
-    "plot_panels",
 ]
 
 #: Paper D inputs, as stated (OCR, CASES.md §D) and as assumed where the paper is silent.
@@ -189,7 +189,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
 
     Returns
     -------
-    seaload.loads.MassDistribution
+    seaload.motions.MassDistribution
         Checked against ``barge.mass_model(rho)`` (mass and G).
 
     Raises
@@ -197,7 +197,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
     ValueError
         If the radii cannot be met by such a distribution.
     """
-    from ..loads import MassDistribution, SegmentMass
+    from ...motions import MassDistribution, SegmentMass
 
     kx, ky, kz = (float(v) for v in barge.radii_of_gyration)
     sy2, sz2, r2 = (kx**2 + kz**2 - ky**2) / 2, (kx**2 + ky**2 - kz**2) / 2, (ky**2 + kz**2 - kx**2) / 2
@@ -225,7 +225,7 @@ def barge_mass_distribution(barge, rho=PAPER_D["rho"]):
 
 
 def stated_mass_numbers(barge, figure):
-    """Ours for paper D's stated KG and radii of gyration of ``figure`` (keys of :mod:`seaload.papers_numbers`).
+    """Ours for paper D's stated KG and radii of gyration of ``figure`` (keys of :mod:`seaload.papers.stated`).
 
     Those of the mass distribution the loads and motions use (:func:`barge_mass_distribution`): G above the
     keel (m) and the radii of gyration about G (m), keyed ``"<figure> KG"``, ``"<figure> i_x"`` ... ``i_z``.
@@ -306,9 +306,11 @@ def _built_body(barge, panel_size, symmetric):
 
 
 def omega_from_ka(ka, half_beam, water_depth=np.inf, g=PAPER_D["g"]):
-    """Angular frequency (rad/s) of the waves of wavenumber k = ka / a in depth d: omega^2 = g k tanh(kd)."""
-    k = np.asarray(ka, float) / half_beam
-    return np.sqrt(g * k * (np.tanh(k * water_depth) if np.isfinite(water_depth) else 1.0))
+    """Angular frequency (rad/s) of the waves of wavenumber k = ka / a in depth d: omega^2 = g k tanh(kd).
+
+    Paper D's abscissa ka (a the half-beam) through :func:`seaload.waves.angular_frequency`.
+    """
+    return angular_frequency(np.asarray(ka, float) / half_beam, water_depth, g)
 
 
 # --------------------------------------------------------------------------
@@ -327,7 +329,7 @@ def _motions(ds, mass_distribution, stiffness, roll_damping_fraction):
 
 
 def _responses_3d(barge, omega, wave_direction, *, water_depth, panel_size, rho, g, roll_damping_fraction):
-    from ..loads import Cut, internal_loads, restoring_stiffness, solve_pressures
+    from ...loads import Cut, internal_loads, restoring_stiffness, solve_pressures
 
     body = barge_body(barge, panel_size=panel_size, water_depth=water_depth)
     pressures = solve_pressures(body, omega, wave_direction, water_depth=water_depth, rho=rho, g=g,
@@ -357,13 +359,13 @@ def _responses_strip(barge, omega, wave_direction, *, water_depth, panel_size, r
     as the 3D route.
     """
     try:
-        from ..loads import strip as strip_loads
-        from ..strip import prismatic, strip_theory
+        from ...loads import strip as strip_loads
+        from ...strip import prismatic, strip_theory
     except ImportError as exc:
         raise NotImplementedError(
             f"method 'strip' needs seaload.strip.strip_theory and seaload.loads.strip: {exc}") from exc
-    from ..loads import Cut
-    from ..sections.geometry import rectangle
+    from ...loads import Cut
+    from ...sections.geometry import rectangle
 
     hull = prismatic(rectangle(barge.beam, barge.draft, n_panels=STRIP_SECTION_PANELS), barge.length, STRIP_STATIONS)
     ds, sectional = strip_theory(hull, omega, wave_direction, water_depth=water_depth, rho=rho, g=g,
@@ -520,7 +522,7 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         Yaw), N/m^2 and N m/m^2 per unit wave amplitude squared, yaw about
         the origin; coordinates ``wavenumber``, ``ka``.
     """
-    from .. import drift
+    from ... import drift
 
     omega = np.atleast_1d(np.asarray(omega, float))
     beta = np.atleast_1d(np.asarray(wave_direction, float))
@@ -728,7 +730,7 @@ CHART_FORCES = ((0.0, "Surge"), (0.0, "Heave"), (0.0, "Pitch"), (45.0, "Sway"), 
 
 
 def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
-    """Panels of paper D's design charts (Figs. 9-11) for one l/a, for :func:`plot_panels`.
+    """Panels of paper D's design charts (Figs. 9-11) for one l/a, for :func:`seaload.plotting.curve_panels`.
 
     Parameters
     ----------
@@ -774,119 +776,6 @@ def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
 #  Reading and plotting
 # --------------------------------------------------------------------------
 
-def peak(da, dim):
-    """(abscissa, value) of the maximum of a real DataArray along ``dim`` (parabolic refinement on a uniform grid)."""
-    y = np.asarray(da.values, float)
-    x = np.asarray(da[dim].values, float)
-    i = int(np.nanargmax(y))
-    if 0 < i < len(y) - 1:
-        y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-        den = y0 - 2 * y1 + y2
-        if den < 0 and np.isclose(x[i + 1] - x[i], x[i] - x[i - 1]):
-            s = 0.5 * (y0 - y2) / den
-            return float(x[i] + s * (x[i + 1] - x[i])), float(y1 - 0.25 * (y0 - y2) * s)
-    return float(x[i]), float(y[i])
-
-
-#: line styles of the methods and drift routes in :func:`plot_panels`
-CURVE_STYLES = {
-    "3d": {"linestyle": "-"},
-    "strip": {"linestyle": "--"},
-    "far_field": {"linestyle": "-"},
-    "near_field": {"linestyle": "none", "marker": "o", "markersize": 3},
-    "middle_field": {"linestyle": "none", "marker": "x", "markersize": 4},
-}
-
-
-#: legend names of those values: one vocabulary across the workbook's figures (:data:`seaload.plotting.METHOD_STYLES`)
-CURVE_LABELS = {"3d": "3D", "strip": "strip", "far_field": "far field", "near_field": "near field",
-                "middle_field": "middle field"}
-
-#: A panel whose largest value is below this fraction of the figure's largest is drawn as zero: it vanishes by
-#: symmetry and what the solver returns there is round-off (|f6| of a square barge at 45 deg: 1e-7 of |f1|).
-ROUND_OFF_FRACTION = 1e-6
-
-
-def plot_panels(panels, *, x, family=None, family_label=None, style=None, ncols=3, xlabel=None):
-    """A grid of curve panels: one colour per ``family`` value, one line style per ``style`` value.
-
-    Parameters
-    ----------
-    panels : list of (title, DataArray) or (title, DataArray, reference)
-        Each DataArray (real) has dimension ``x`` and optionally ``family``
-        and ``style``.  A ``reference`` (e.g. from :func:`long_wave_limit_panels`) is a DataArray along ``x``
-        (and optionally ``family``) drawn as thin dotted lines in the family's colour, labelled by its
-        ``long_name`` attribute.
-    x : str
-        Abscissa dimension (e.g. ``"omega"`` or ``"ka"``).
-    family : str, optional
-        Drawn as colours: a dimension, or a 1-D coordinate along one.
-    style : str, optional
-        Dimension drawn as line styles (:data:`CURVE_STYLES`).
-    """
-    from .. import plotting
-    import matplotlib.pyplot as plt
-
-    n = len(panels)
-    ncols = min(ncols, n)
-    nrows = int(np.ceil(n / ncols))
-    fig, axes = plotting.figure(nrows, ncols, width=3.4 * ncols, height=2.7 * nrows, squeeze=False)
-    axes = axes.ravel()
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    scale = max(float(np.nanmax(np.abs(p[1].values))) if np.isfinite(p[1].values).any() else 0.0 for p in panels)
-    ylabels = []
-    for ax, (title, da, *reference) in zip(axes, panels):
-        if np.isfinite(da.values).any() and float(np.nanmax(np.abs(da.values))) < ROUND_OFF_FRACTION * scale:
-            da = xr.zeros_like(da).where(np.isfinite(da))
-            title = f"{title} = 0 (round-off)"
-        styles = da[style].values if style and style in da.dims else [None]
-        # the family may be a dimension or a 1-D coordinate along one (e.g. d/a along water_depth)
-        family_dim = None
-        if family and family in da.coords:
-            family_dim = family if family in da.dims else da[family].dims[0]
-        families = da[family].values if family_dim else [None]
-        for si, s in enumerate(styles):
-            for fi, f in enumerate(families):
-                sub = da if s is None else da.sel({style: s})
-                if family_dim:
-                    sub = sub.isel({family_dim: fi})
-                if sub.dims != (x,):
-                    raise ValueError(f"panel {title!r}: curves must be 1-D along {x!r}, got dims {sub.dims}")
-                lab = None
-                if si == 0 and f is not None:
-                    lab = f"{family_label or family} = {f:g}"
-                if fi == 0 and s is not None:
-                    name = CURVE_LABELS.get(str(s), str(s))
-                    lab = f"{lab}, {name}" if lab else name
-                ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
-                        **CURVE_STYLES.get(str(s), {}))
-        for ref in reference:
-            _plot_reference(ax, ref, x, family_dim, colours)
-        ax.set_title(title, fontsize=9)
-        ax.set_xlabel(xlabel or x)
-        ylabels.append(plotting.label(da) if da.attrs.get("long_name") else "")
-    if len(set(ylabels)) == 1 and ylabels[0]:       # one quantity in every panel: its definition once
-        fig.supylabel(ylabels[0], fontsize=8)
-    else:
-        for ax, text in zip(axes, ylabels):
-            ax.set_ylabel(text, fontsize=8)
-    for ax in axes[n:]:
-        ax.set_visible(False)
-    plotting.shared_legend(fig, axes)
-    return fig, axes
-
-
-def _plot_reference(ax, ref, x, family_dim, colours):
-    """Dotted reference curves (one per family value when ``ref`` has the family dimension); the first line."""
-    label = ref.attrs.get("long_name", "reference")
-    if family_dim and family_dim in ref.dims:
-        lines = [ax.plot(ref.isel({family_dim: fi})[x].values, ref.isel({family_dim: fi}).values, ":", lw=1.0,
-                         color=colours[fi % len(colours)], label=label if fi == 0 else None)[0]
-                 for fi in range(ref.sizes[family_dim])]
-        return lines[0]
-    return ax.plot(ref[x].values, np.broadcast_to(ref.values, ref[x].shape), ":", lw=1.0, color="k", label=label)[0]
-
-
 #: Reference curves of the long-wave limits are drawn up to this k d (beyond, they are no limit of anything).
 LIMIT_KD_MAX = 0.5
 
@@ -907,7 +796,7 @@ def long_wave_limits(ds, *, g=PAPER_D["g"]):
         ``long_name``; NaN where k d > :data:`LIMIT_KD_MAX`.  (The coefficients' limits are in
         :mod:`seaload.bem3d.limits`.)
     """
-    from . import limits
+    from ...bem3d import limits
     depths = [float(d) for d in ds.water_depth.values if np.isfinite(d)]
     w = ds.omega.values
     rows = {name: [] for name in ("surge_rao", "heave_rao")}
@@ -931,7 +820,7 @@ def chart_long_wave_limits(charts, length_over_half_beam, *, rho=PAPER_D["rho"],
     A_wp = 4 l a, V = 8 l a h (:mod:`seaload.bem3d.limits`); a and a/h from ``PAPER_D["charts"]``; NaN where
     k d > :data:`LIMIT_KD_MAX`.
     """
-    from . import limits
+    from ...bem3d import limits
     ds = charts.sel(length_over_half_beam=length_over_half_beam)
     a = float(PAPER_D["charts"]["half_beam"])
     draft = a / float(PAPER_D["charts"]["half_beam_over_draft"])
