@@ -326,3 +326,24 @@ def test_a_resonance_found_between_rounds_counts_as_a_change():
     ds = resolve_peaks(Recorder(curve), np.linspace(0.2, 2.0, 19), extra=[1.005])
     height = float(abs(ds.rao).max())
     assert abs(height / 1.2 - 1) < 0.01 and record(ds)["converged"]
+
+
+def test_undamped_resonance_is_reported_unbounded_not_refined_forever():
+    """1 / (1 - r^2) (no damping) has an infinite peak: the refinement classes it unbounded once it grew
+    POLE_GROWTH-fold over POLE_ROUNDS rounds, stops spending points on it and says so; damped peaks down to
+    zeta = 0.002 are still resolved (test_damped_oscillator_...), and so is a second, damped peak of the same
+    curve."""
+    from seaload.grids import POLE_ROUNDS
+
+    def curve(w):
+        return 1.0 / np.abs(1.0 - (w / 0.777) ** 2) + np.abs(oscillator(w, 1.61, 0.02))
+
+    with pytest.warns(PeakResolutionWarning, match="grow without bound"):
+        ds = resolve_peaks(Recorder(curve), COARSE, max_rounds=30, max_points=200)
+    r = record(ds)
+    assert r["n_unbounded"] == 1 and r["n_unresolved"] == 0 and not r["converged"]
+    assert abs(r["unbounded"][0]["at"] / 0.777 - 1) < 1e-3
+    assert r["rounds"] <= POLE_ROUNDS + 6 and r["final_points"] < 200       # stopped by itself, not by the budget
+    sel = ds.rao.sel(omega=slice(1.4, 1.8))
+    exact = 1.0 / (2 * 0.02 * np.sqrt(1 - 0.02**2))
+    assert abs(float(abs(sel).max()) / exact - 1) < 0.02        # the damped peak (plus the pole's tail, 0.3 %)

@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from seaload.peaks import log_peak
+import xarray as xr
+
+from seaload.peaks import first_peak, log_peak, peak
 
 
 def test_log_peak_recovers_a_parabola_vertex_in_log_x_on_a_geometric_grid():
@@ -25,3 +27,17 @@ def test_log_peak_at_a_grid_end_or_on_a_convex_triple_is_the_grid_point():
 def test_log_peak_refuses_an_empty_window():
     with pytest.raises(ValueError, match="no point"):
         log_peak([1.0, 2.0], [0.0, 1.0], 3.0, 4.0)
+
+
+def test_nan_between_a_curves_own_samples_is_skipped():
+    """A curve on its own grid inside a dataset stacked on the union of grids (grids.resolve_groups) has NaN at
+    the other grids' values: the peak readers see its own samples only, with the same result as without."""
+    x = np.linspace(0.5, 1.5, 11)
+    y = 1.0 - (x - 1.03) ** 2
+    own = xr.DataArray(y, dims="omega", coords={"omega": x})
+    others = np.sort(np.concatenate([x, x[:-1] + 0.037]))
+    stacked = own.reindex(omega=others)
+    assert np.isnan(stacked.values).sum() == 10
+    assert peak(stacked, "omega") == peak(own, "omega")
+    assert first_peak(stacked, "omega") == first_peak(own, "omega")
+    assert log_peak(stacked.omega.values, stacked.values) == log_peak(x, y)

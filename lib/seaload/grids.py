@@ -47,13 +47,25 @@ import xarray as xr
 
 from .progress import ProgressBar
 
-__all__ = ["resolve_peaks", "peak_resolution", "refinement_summary", "PeakResolutionWarning", "interior_maxima"]
+__all__ = ["resolve_peaks", "resolve_groups", "peak_resolution", "refinement_summary", "PeakResolutionWarning",
+           "interior_maxima"]
 
 #: A peak is accepted only if the parabola through it and its neighbours raises it by less than
 #: ``ESTIMATE_FRACTION * rtol``: for a Lorentzian sampled with both neighbours >= 0.75 of the peak, the
 #: true error of the sampled height is up to 1.4 times the parabola's correction (worst case: the true
 #: peak midway between two samples, sample 0.958, parabola 0.988, truth 1); 0.5 leaves a margin over 1/1.4.
 ESTIMATE_FRACTION = 0.5
+
+#: A peak whose height grew by at least ``POLE_GROWTH`` over the last ``POLE_ROUNDS`` bisection rounds is
+#: reported as unbounded: an undamped resonance of the model (a pole, height ~ 1 / distance: an inertia-only
+#: Morison model at a natural frequency, a near-trapped 2D gap mode), which refinement cannot converge, and it
+#: spends no more of the point budget.  A finite resonance grows like a pole only while the spacing is wider
+#: than it, so only one narrower than ~1e-3 of the spacing where those rounds started can be classed unbounded
+#: (measured, damped oscillator at 1.23 rad/s from a 0.2 rad/s grid: damping ratio 3e-4 resolved in 34 points,
+#: 1e-4 classed unbounded with its sampled height at 98.5 % of the true peak); the workbook's damped
+#: resonances have damping ratios above 1e-3.
+POLE_GROWTH = 100.0
+POLE_ROUNDS = 12
 
 #: Relative tolerance for matching the frequencies a solver returns to the ones it was asked for.
 _COORD_RTOL = 1e-9
@@ -263,41 +275,48 @@ def peak_resolution(data, *, dim="omega", curves=None, zero_tol=1e-6):
 # the refinement
 
 
-def _peak_table(curve_set):
-    """{label: (x, y, [(x_peak, height)])}: each curve's samples and interior maxima."""
-    return {label: (x, y, [(x[i], y[i]) for i in interior_maxima(y, floor)]) for label, x, y, floor in curve_set}
+def _peak_table(curve_set, rows=()):
+    """{label: (x, y, [(x_peak, height, history)])}: each curve's samples and interior maxima, with each
+    maximum's heights in the previous rounds (from the assessment ``rows``, at most POLE_ROUNDS)."""
+    history = {(r["curve"], r["at"]): r["history"] for r in rows}
+    return {label: (x, y, [(x[i], y[i], history.get((label, float(x[i])), ())) for i in interior_maxima(y, floor)])
+            for label, x, y, floor in curve_set}
 
 
 def _height_change(before, x, y, i):
-    """Relative change of the height of peak ``i`` since the previous round ``before`` = (x, y, peaks).
+    """(relative change, height history) of peak ``i`` since the previous round ``before``.
 
-    Against the previous round's maximum inside the bracket (x[i-1], x[i+1]) if it had one there; else
-    (a maximum that appeared with the new samples) against the previous curve's linear interpolant at
-    x[i]: a sample added on a smooth stretch (a ripple of round-off size) then changes nothing, while a
-    resonance the coarse grid stepped over differs from the interpolant by its own height.
+    Against the previous round's maximum inside the bracket (x[i-1], x[i+1]) if it had one there (the
+    history then continues that maximum's heights); else (a maximum that appeared with the new samples)
+    against the previous curve's linear interpolant at x[i]: a sample added on a smooth stretch (a ripple of
+    round-off size) then changes nothing, while a resonance the coarse grid stepped over differs from the
+    interpolant by its own height.
     """
     xp, yp, peaks = before
-    near = [(abs(xk - x[i]), h) for xk, h in peaks if x[i - 1] <= xk <= x[i + 1]]
+    near = [(abs(xk - x[i]), h, hist) for xk, h, hist in peaks if x[i - 1] <= xk <= x[i + 1]]
     if near:
-        return abs(y[i] - min(near)[1]) / y[i]
-    return abs(y[i] - np.interp(x[i], xp, yp)) / y[i]
+        _, h, hist = min(near, key=lambda item: item[0])
+        return abs(y[i] - h) / y[i], (tuple(hist) + (float(h),))[-POLE_ROUNDS:]
+    return abs(y[i] - np.interp(x[i], xp, yp)) / y[i], ()
 
 
 def _assess(curve_set, previous, rtol, neighbour_ratio, min_peak=0.0):
-    """Every peak of the current grid with its ratio, height change and bracket (the abscissae either side)."""
+    """Every peak of the current grid with its ratio, height change, height history and bracket."""
     rows = []
     for label, x, y, floor in curve_set:
         before = previous.get(label) if previous is not None else None
         for i in interior_maxima(y, max(floor, min_peak * np.max(y))):
             ratio = float(min(y[i - 1], y[i + 1]) / y[i])
             # first round: nothing to compare with; the parabola decides
-            measured = 0.0 if before is None else _height_change(before, x, y, i)
+            measured, history = (0.0, ()) if before is None else _height_change(before, x, y, i)
             # both: two samples either side of the true peak can agree to 1e-4 while 3 % below it (seen on a
             # damped oscillator), which the parabola through the three samples shows
             estimate = _parabola_correction(x, y, i)
             converged = ratio >= neighbour_ratio and measured < rtol and estimate < ESTIMATE_FRACTION * rtol
             rows.append({"curve": label, "at": float(x[i]), "height": float(y[i]), "neighbour_ratio": ratio,
                          "change": float(max(measured, estimate)), "converged": bool(converged),
+                         "history": history, "unbounded": bool(not converged and len(history) == POLE_ROUNDS
+                                                               and y[i] >= POLE_GROWTH * history[0]),
                          "bracket": (float(x[i - 1]), float(x[i]), float(x[i + 1]))})
     return rows
 
@@ -305,7 +324,7 @@ def _assess(curve_set, previous, rtol, neighbour_ratio, min_peak=0.0):
 def _new_points(grid, rows, min_spacing):
     """Midpoints on both sides of every unconverged peak (worst first), skipping intervals below ``min_spacing``
     and values already on the ``grid`` (a midpoint between finite samples can be a sample the solver gave NaN)."""
-    order = sorted((r for r in rows if not r["converged"]), key=lambda r: (r["neighbour_ratio"], -r["change"], r["at"], r["curve"]))
+    order = sorted((r for r in rows if not r["converged"] and not r["unbounded"]), key=lambda r: (r["neighbour_ratio"], -r["change"], r["at"], r["curve"]))
     points = []
     for r in order:
         left, mid, right = r["bracket"]
@@ -463,7 +482,7 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         x = ds[dim].values
         curve_set = _curve_set(ds, curves, dim, zero_tol, x)
         rows = _assess(curve_set, previous, rtol, neighbour_ratio, min_peak)
-        if all(r["converged"] for r in rows):
+        if all(r["converged"] or r["unbounded"] for r in rows):
             break
         if round_ == max_rounds:
             stop = f"max_rounds = {max_rounds}"
@@ -477,23 +496,29 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
             stop = f"max_points = {max_points}"
             break
         points = points[:room]
-        previous = _peak_table(curve_set)
+        previous = _peak_table(curve_set, rows)
         ds = _merge(ds, _solve_checked(solve, np.sort(points), dim, reference_attrs), dim)
         solves += 1
         added.append(len(points))
         bar.update()
     bar.close()
 
-    unresolved = [r for r in rows if not r["converged"]]
+    unresolved = [r for r in rows if not r["converged"] and not r["unbounded"]]
+    unbounded = [r for r in rows if r["unbounded"]]
+
+    def listed(selection):
+        return [{k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items()
+                 if k not in ("bracket", "converged", "unbounded", "history")} for r in selection[:20]]
+
     record = {
         "dim": dim, "initial_points": int(grid.size), "final_points": int(ds.sizes[dim]), "solves": solves,
-        "rounds": len(added), "added_per_round": added, "n_peaks": len(rows), "converged": not unresolved,
+        "rounds": len(added), "added_per_round": added, "n_peaks": len(rows),
+        "converged": not unresolved and not unbounded,
         "worst_neighbour_ratio": round(min((r["neighbour_ratio"] for r in rows), default=1.0), 4),
         "max_change": round(max((r["change"] for r in rows), default=0.0), 6),
         "rtol": rtol, "neighbour_ratio": neighbour_ratio, "stopped_by": stop,
-        "unresolved": [{k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items() if k not in ("bracket", "converged")}
-                       for r in unresolved[:20]],
-        "n_unresolved": len(unresolved),
+        "unresolved": listed(unresolved), "n_unresolved": len(unresolved),
+        "unbounded": listed(unbounded), "n_unbounded": len(unbounded),
     }
     ds.attrs["grid_refinement"] = json.dumps(record, sort_keys=True)
     if unresolved:
@@ -503,13 +528,72 @@ def resolve_peaks(solve, omega, *, curves=None, rtol=0.01, neighbour_ratio=0.75,
         warnings.warn(f"resolve_peaks stopped by {stop} with {len(unresolved)} of {len(rows)} peaks not resolved to "
                       f"rtol {rtol:g} / neighbour ratio {neighbour_ratio:g}: {names}{more}", PeakResolutionWarning,
                       stacklevel=2)
+    if unbounded:
+        names = "; ".join(f"{r['curve']} at {dim} = {r['at']:.6g} (height {r['height']:.4g})" for r in unbounded[:5])
+        more = f" and {len(unbounded) - 5} more" if len(unbounded) > 5 else ""
+        warnings.warn(f"resolve_peaks: {len(unbounded)} of {len(rows)} peaks grow without bound under refinement "
+                      f"(x{POLE_GROWTH:g} over {POLE_ROUNDS} bisection rounds: an undamped resonance of the model, "
+                      f"not refined further): {names}{more}", PeakResolutionWarning, stacklevel=2)
     return ds
 
 
-def refinement_summary(ds):
-    """One line for a notebook's output: the refinement ``resolve_peaks`` recorded in ``ds.attrs``."""
-    r = json.loads(ds.attrs["grid_refinement"])
-    status = "all converged" if r["converged"] else f"{r['n_unresolved']} NOT converged (stopped by {r['stopped_by']})"
-    return (f"grid refinement: {r['initial_points']} -> {r['final_points']} {r['dim']} values in {r['rounds']} rounds "
+def resolve_groups(solve, omega, groups, *, dim="omega", **kwargs):
+    """:func:`resolve_peaks` of each group of a study on its own grid, merged into one dataset.
+
+    For studies whose parts cost and peak differently (cheap strip theory with
+    sharp 2D gap resonances beside a smooth, costly 3D solve): each group gets
+    the frequencies its own curves need, instead of every group solving at the
+    union of all peaks.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(values, group) -> xarray.Dataset`` as in :func:`resolve_peaks`;
+        the groups' datasets must not overlap in their data (e.g. each fills its
+        own ``method`` entries).
+    omega : array_like
+        Initial grid of every group.
+    groups : sequence
+        Group keys (e.g. method names), passed to ``solve``.
+    dim : str, default "omega"
+    **kwargs
+        Passed to :func:`resolve_peaks` (``curves``, ``rtol``, ``max_points``, ...).
+
+    Returns
+    -------
+    xarray.Dataset
+        The groups merged with an outer join along ``dim``: a group's variables
+        are NaN at the other groups' extra values (:func:`peak_resolution` and
+        :func:`seaload.plotting.line` skip them); ``attrs["grid_refinement"]`` is
+        a JSON object ``{"groups": {group: record}}`` of the records of
+        :func:`resolve_peaks`.
+    """
+    groups = list(groups)
+    if not groups:
+        raise ValueError("groups must not be empty")
+    parts, records = [], {}
+    for group in groups:
+        ds = resolve_peaks(lambda values, group=group: solve(values, group), omega, dim=dim, **kwargs)
+        records[str(group)] = json.loads(ds.attrs.pop("grid_refinement"))
+        parts.append(ds)
+    merged = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="override")
+    merged.attrs["grid_refinement"] = json.dumps({"groups": records}, sort_keys=True)
+    return merged.sortby(dim)
+
+
+def _summary_line(r, prefix=""):
+    status = "all converged" if r["converged"] else ", ".join(
+        ([f"{r['n_unresolved']} NOT converged (stopped by {r['stopped_by']})"] if r["n_unresolved"] else []) +
+        ([f"{r['n_unbounded']} unbounded (undamped resonances)"] if r.get("n_unbounded") else []))
+    return (f"{prefix}{r['initial_points']} -> {r['final_points']} {r['dim']} values in {r['rounds']} rounds "
             f"({r['solves']} solves); {r['n_peaks']} peaks, worst neighbour ratio {r['worst_neighbour_ratio']:.2f}, "
             f"largest height change {r['max_change']:.2%}; {status}")
+
+
+def refinement_summary(ds):
+    """The refinement :func:`resolve_peaks` (one line) or :func:`resolve_groups` (a line per group) recorded in
+    ``ds.attrs``, for a notebook's output."""
+    r = json.loads(ds.attrs["grid_refinement"])
+    if "groups" in r:
+        return "grid refinement:\n" + "\n".join(_summary_line(g, f"  {name}: ") for name, g in r["groups"].items())
+    return _summary_line(r, "grid refinement: ")

@@ -30,7 +30,11 @@ def peak(da, dim):
     """
     y = np.asarray(da.values, float)
     x = np.asarray(da[dim].values, float)
-    i = int(np.nanargmax(y))
+    ok = np.isfinite(y)            # a curve on its own grid inside a stacked dataset: NaN between its samples
+    x, y = x[ok], y[ok]
+    if y.size == 0:
+        raise ValueError(f"curve {da.name!r} has no finite value along {dim!r}")
+    i = int(np.argmax(y))
     if 0 < i < len(y) - 1:
         y0, y1, y2 = y[i - 1], y[i], y[i + 1]
         den = y0 - 2 * y1 + y2
@@ -46,6 +50,7 @@ def first_peak(da, dim="omega"):
     The curve's maximum if it has no interior local maximum.  :func:`peak` on the curve up to one point past
     the first local maximum.
     """
+    da = da.isel({dim: np.flatnonzero(np.isfinite(np.asarray(da.values, float)))})
     y = np.asarray(da.values, float)
     inner = np.flatnonzero((y[1:-1] >= y[:-2]) & (y[1:-1] > y[2:])) + 1
     if inner.size == 0:
@@ -78,7 +83,7 @@ def log_peak(x, y, lo=None, hi=None):
     y = np.asarray(y, float)
     order = np.argsort(r)
     r, y = r[order], y[order]
-    keep = np.ones(len(r), bool)
+    keep = np.isfinite(y)
     if lo is not None:
         keep &= r >= lo
     if hi is not None:
@@ -86,7 +91,7 @@ def log_peak(x, y, lo=None, hi=None):
     r, y = r[keep], y[keep]
     if len(r) == 0:
         raise ValueError("no point of the curve in the window")
-    i = int(np.nanargmax(y))
+    i = int(np.argmax(y))
     if i == 0 or i == len(r) - 1:
         return float(r[i])
     x = np.log(r[i - 1:i + 2])

@@ -64,17 +64,26 @@ def figure(nrows=1, ncols=1, *, width=None, height=None, **kwargs):
     return fig, axes
 
 
+def plot_finite(ax, x, y, *args, **kwargs):
+    """``ax.plot`` of the finite samples of ``y`` only, so that a curve sampled on its own grid inside a dataset
+    stacked on the union of several grids (NaN at the others' values, e.g. :func:`seaload.grids.resolve_groups`)
+    is drawn as one line rather than broken at every NaN.  Returns the list of lines."""
+    x, y = np.asarray(x), np.asarray(y)
+    ok = np.isfinite(y) & np.isfinite(x) if np.issubdtype(x.dtype, np.number) else np.isfinite(y)
+    return ax.plot(x[ok], y[ok], *args, **kwargs)
+
+
 def line(ax, da, x, *, method=None, xlabel=None, ylabel=None, **kwargs):
     """Plot DataArray ``da`` against its coordinate ``x`` on ``ax``, labelled from attrs.
 
     ``method`` picks the line style from :data:`METHOD_STYLES` and is the legend
-    label unless ``label`` is given.
+    label unless ``label`` is given.  Non-finite samples are skipped (:func:`plot_finite`).
     """
     style = dict(METHOD_STYLES.get(method, {})) if method else {}
     style.update(kwargs)
     style.setdefault("label", method)
     xs = da[x].values
-    ax.plot(xs, np.asarray(da.values), **style)
+    plot_finite(ax, xs, np.asarray(da.values), **style)
     ax.set_xlabel(xlabel or label(da[x]))
     ax.set_ylabel(ylabel or label(da))
     return ax
@@ -158,7 +167,7 @@ def coefficient_panels(curves, pairs, x, *, ncols=4, xlabel=None, marks=None, ma
             style.setdefault("label", lab)
             if "color" in style and len(curves) > len({str(k).split(" ")[0] for k in curves}):
                 style.pop("color")
-            ax.plot(xs, da.values, **style)
+            plot_finite(ax, xs, da.values, **style)
         short = {"added_mass": "a", "radiation_damping": "b"}.get(var, var)
         idx = {"Surge": 1, "Sway": 2, "Heave": 3, "Roll": 4, "Pitch": 5, "Yaw": 6}
         ax.set_title((titles or {}).get((var, i, j), f"{short}{idx[i]}{idx[j]}"))
@@ -288,7 +297,7 @@ def curve_panels(panels, *, x, family=None, family_label=None, style=None, ncols
                 if fi == 0 and s is not None:
                     name = CURVE_LABELS.get(str(s), str(s))
                     lab = f"{lab}, {name}" if lab else name
-                ax.plot(sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
+                plot_finite(ax, sub[x].values, sub.values, color=colours[fi % len(colours)], label=lab,
                         **CURVE_STYLES.get(str(s), {}))
         for ref in reference:
             _plot_reference(ax, ref, x, family_dim, colours)
