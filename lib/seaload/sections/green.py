@@ -63,6 +63,7 @@ __all__ = [
     "log_panel_integrals",
     "rankine_matrices",
     "deep_regular_panel_integrals",
+    "deep_wave_panel_integrals",
     "finite_depth_nodes",
     "finite_depth_correction_factors",
     "panel_influence",
@@ -71,6 +72,12 @@ __all__ = [
 EULER_GAMMA = 0.57721566490153286061
 _INV_PI = 1.0 / math.pi
 _INV_2PI = 0.5 / math.pi
+
+#: True: :func:`panel_influence` integrates the deep-water wave part by adaptive Gauss quadrature
+#: (:func:`deep_regular_panel_integrals`, tol 1e-9) and the finite-depth correction with the full
+#: k-quadrature (1e-14), the slower reference path the closed forms and the reduced quadrature are
+#: tested against; False (default): closed-form panel integrals (:func:`deep_wave_panel_integrals`).
+REFERENCE_QUADRATURE = False
 
 # --------------------------------------------------------------------------- complex E1
 
@@ -952,6 +959,202 @@ def deep_regular_panel_integrals(points, a, b, nu, tol=1e-9):
     return S, Sy, nu * S
 
 
+
+@nb.njit(cache=True)
+def _taylor_table_H(x0, h, n, nterms):
+    """Taylor tables of H(w) = F(w) + ln w + gamma about the cell centres (same cells as :func:`_taylor_table`)."""
+    tab = np.empty((n, n, nterms), np.complex128)
+    for ix in range(n):
+        for iy in range(n):
+            w0 = complex(x0 + (ix + 0.5) * h, (iy + 0.5) * h)
+            F, H = _wave_FH(w0)
+            tab[ix, iy, 0] = H
+            c = F
+            p = 1.0 + 0.0j
+            for m in range(1, nterms):
+                tab[ix, iy, m] = c / m  # h_m = c_{m-1}/m since H' = F
+                p = p * (-1.0 / w0)
+                c = c / m + p / m
+    return tab
+
+
+_TABH_COARSE = _taylor_table_H(-_COARSE_H * _COARSE_N, _COARSE_H, _COARSE_N, _TAY_N)
+_TABH_FINE = _taylor_table_H(-_FINE_H * _FINE_N, _FINE_H, _FINE_N, _TAY_N)
+
+
+def _small_w_coefficients(n=15):
+    """Taylor coefficients of the entire P, Q in ``H(w) = P(w) + Q(w) ln w`` (|w| < 0.5).
+
+    From A&S 5.1.11, ``H = e^w (i pi - s(w)) - (e^w - 1)(ln w + gamma)`` with
+    ``s = sum_{n>=1} (-w)^n / (n n!)``: ``Q = 1 - e^w`` and
+    ``P = e^w (i pi - s) - gamma (e^w - 1)``.  15 terms: remainder
+    ``0.5^15/15! < 3e-17`` at |w| = 0.5.
+    """
+    fact = np.array([math.factorial(m) for m in range(n)], float)
+    P = np.zeros(n, complex)
+    Q = np.zeros(n, complex)
+    for m in range(n):
+        P[m] = 1j * math.pi / fact[m] - sum((-1.0) ** k / (k * fact[k] * fact[m - k]) for k in range(1, m + 1))
+        if m >= 1:
+            P[m] -= EULER_GAMMA / fact[m]
+            Q[m] = -1.0 / fact[m]
+    return P, Q
+
+
+_SMALL_P, _SMALL_Q = _small_w_coefficients()
+
+
+@nb.njit(cache=True)
+def _wave_H_small(w, cp, cq):
+    """H(w) for |w| < 0.5 as ``P(w) + Q(w) ln w`` (see :func:`_small_w_coefficients`); ``H(0) = i pi``."""
+    n = cp.size
+    ap = cp[n - 1]
+    aq = cq[n - 1]
+    for m in range(n - 2, -1, -1):
+        ap = ap * w + cp[m]
+        aq = aq * w + cq[m]
+    if w == 0:
+        return ap
+    return ap + aq * np.log(w)
+
+
+@nb.njit(cache=True)
+def _wave_H_fast(w, tc, tf):
+    """``H(w) = F(w) + ln w + gamma`` for Re w <= 0, Im w >= 0 (continuous at 0, ``H(0) = i pi``) from Taylor tables."""
+    x = w.real
+    y = w.imag
+    if x * x + y * y < 0.25:
+        return _wave_H_small(w, _SMALL_P, _SMALL_Q)
+    if x >= -2.0 and y <= 2.0:
+        ix = min(int((x + 2.0) * 8.0), 15)
+        iy = min(int(y * 8.0), 15)
+        hh = complex(x - (-2.0 + (ix + 0.5) * 0.125), y - (iy + 0.5) * 0.125)
+        tab = tf
+    elif x >= -24.0 and y <= 24.0:
+        ix = min(int((x + 24.0) * 2.0), 47)
+        iy = min(int(y * 2.0), 47)
+        hh = complex(x - (-24.0 + (ix + 0.5) * 0.5), y - (iy + 0.5) * 0.5)
+        tab = tc
+    else:
+        return _wave_FH(w)[1]
+    acc = tab[ix, iy, _TAY_N - 1]
+    for m in range(_TAY_N - 2, -1, -1):
+        acc = acc * hh + tab[ix, iy, m]
+    return acc
+
+
+@nb.njit(cache=True)
+def _deep_wave_kernel(py, pz, ay, az, by, bz, nu, tabc, tabf, S, Sy):
+    """Closed-form panel integrals of the deep-water wave part (see :func:`deep_wave_panel_integrals`).
+
+    Along a straight panel, on a piece where sgn(X) = s is constant, ``w = nu (Y + i s X)``
+    is linear in the arc length q with ``dw/dq = nu (t_z - i s t_y)`` and ``dH/dw = F``, so
+    ``int F dq = [H(w)] / (dw/dq)``; ``e^{nu (Y + i X)}`` is a product of a field and a
+    source factor, so its integral is too.  A panel crossing the vertical through the field
+    point (X = 0) is split there.  End values are shared by consecutive panels with a
+    common vertex.
+    """
+    nr = py.size
+    npan = ay.size
+    icp = np.empty(npan, np.complex128)  # 1 / (dw/dq) for s = +1
+    icm = np.empty(npan, np.complex128)  # for s = -1
+    tyv = np.empty(npan)
+    tzv = np.empty(npan)
+    dg = np.empty(npan, np.complex128)  # int_panel e^{nu zeta - i nu eta} dq
+    for j in range(npan):
+        ty = by[j] - ay[j]
+        tz = bz[j] - az[j]
+        ell = math.sqrt(ty * ty + tz * tz)
+        ty /= ell
+        tz /= ell
+        tyv[j] = ty
+        tzv[j] = tz
+        icp[j] = 1.0 / complex(nu * tz, -nu * ty)
+        icm[j] = 1.0 / complex(nu * tz, nu * ty)
+        gA = np.exp(complex(nu * az[j], -nu * ay[j]))
+        gB = np.exp(complex(nu * bz[j], -nu * by[j]))
+        dg[j] = (gB - gA) * icp[j]
+    for i in range(nr):
+        x0 = py[i]
+        z0 = pz[i]
+        f = np.exp(complex(nu * z0, nu * x0))
+        HB = 0.0j
+        for j in range(npan):
+            XA = x0 - ay[j]
+            YA = z0 + az[j]
+            if j > 0 and ay[j] == by[j - 1] and az[j] == bz[j - 1]:
+                HA = HB
+            else:
+                HA = _wave_H_fast(complex(nu * YA, nu * abs(XA)), tabc, tabf)
+            XB = x0 - by[j]
+            HB = _wave_H_fast(complex(nu * (z0 + bz[j]), nu * abs(XB)), tabc, tabf)
+            Ie = f * dg[j]
+            if XA * XB < 0.0:
+                q = XA / tyv[j]  # X(q) = XA - q t_y = 0
+                Hs = _wave_H_fast(complex(nu * (YA + q * tzv[j]), 0.0), tabc, tabf)
+                if XA > 0.0:
+                    IA = (Hs - HA) * icp[j]
+                    IB = (HB - Hs) * icm[j]
+                    IFs = IA - IB
+                else:
+                    IA = (Hs - HA) * icm[j]
+                    IB = (HB - Hs) * icp[j]
+                    IFs = IB - IA
+                IF = IA + IB
+            elif XA + XB >= 0.0:
+                IF = (HB - HA) * icp[j]
+                IFs = IF
+            else:
+                IF = (HB - HA) * icm[j]
+                IFs = -IF
+            S[i, j] = complex(-_INV_PI * IF.real, -Ie.real)
+            Sy[i, j] = complex(_INV_PI * nu * IFs.imag, nu * Ie.imag)
+
+
+def deep_wave_panel_integrals(points, a, b, nu):
+    """Panel integrals of the wave part of the deep-water Green function, in closed form.
+
+    With ``w = nu (Y + i|X|)`` and the free-surface image taken with the Rankine part,
+    ``G = (1/2pi) ln(r/r1) + g``, ``g = -(1/pi) Re F(w) - i e^{nu Y} cos(nu X)``
+    (Wehausen & Laitone 1960, eq. 13.17).  Since ``F = dH/dw`` with
+    ``H = F + ln w + gamma`` (``F' = F - 1/w``), the integral of F along a straight
+    panel is a difference of H at its ends (split where X changes sign); no quadrature.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2)
+        Field points (y, z), m, z <= 0.
+    a, b : array_like, shape (p, 2)
+        Panel end points, m, in the fluid.
+    nu : float
+        omega^2/g, 1/m.
+
+    Returns
+    -------
+    W, W_y, W_z : numpy.ndarray of complex, shape (n, p)
+        ``int_panel g dl`` (m) and its gradient with respect to the field point
+        (``W_z = nu W``); so that ``int G dl = (1/2pi)(L - L1) + W``,
+        ``d/dy int G dl = (1/2pi)(L_y + L1_y) + W_y`` and
+        ``d/dz int G dl = (1/2pi)(L_z + L1_z) + W_z``, with L, L1 the log integrals
+        of the source and of its image (:func:`rankine_matrices`).  Relative error
+        ~1e-13 (that of the Taylor tables of F), growing like 1/(nu l) for panels
+        much shorter than a wavelength (the end values nearly cancel).
+    """
+    nu = _check_nu(nu)
+    p = np.asarray(points, float).reshape(-1, 2)
+    a = np.asarray(a, float).reshape(-1, 2)
+    b = np.asarray(b, float).reshape(-1, 2)
+    W = np.empty((p.shape[0], a.shape[0]), complex)
+    Wy = np.empty_like(W)
+    _deep_wave_kernel(
+        np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
+        np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
+        np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+        nu, _TABH_COARSE, _TABH_FINE, W, Wy,
+    )
+    return W, Wy, nu * W
+
+
 def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=None, tol=1e-9):
     """Potential and gradient at field points of unit-strength constant source panels.
 
@@ -989,11 +1192,17 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
     if rankine is None:
         rankine = rankine_matrices(p, a, b, d)
     ell = np.hypot(*(b - a).T)
-    R, Ry, Rz = deep_regular_panel_integrals(p, a, b, nu, tol)
-    cst = _INV_PI * (np.log(nu) + EULER_GAMMA)
-    S = _INV_2PI * (rankine[0] + rankine[3]) + cst * ell[None, :] + R
-    Sy = _INV_2PI * (rankine[1] + rankine[4]) + Ry
-    Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * _INV_PI * rankine[3] + nu * cst * ell[None, :] + Rz
+    if REFERENCE_QUADRATURE:
+        R, Ry, Rz = deep_regular_panel_integrals(p, a, b, nu, tol)
+        cst = _INV_PI * (np.log(nu) + EULER_GAMMA)
+        S = _INV_2PI * (rankine[0] + rankine[3]) + cst * ell[None, :] + R
+        Sy = _INV_2PI * (rankine[1] + rankine[4]) + Ry
+        Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * _INV_PI * rankine[3] + nu * cst * ell[None, :] + Rz
+    else:
+        W, Wy, _ = deep_wave_panel_integrals(p, a, b, nu)
+        S = _INV_2PI * (rankine[0] - rankine[3]) + W
+        Sy = _INV_2PI * (rankine[1] + rankine[4]) + Wy
+        Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * W
     if np.isfinite(d):
         S += _INV_2PI * (rankine[6] - np.log(d) * ell[None, :])
         Sy += _INV_2PI * rankine[7]
