@@ -65,6 +65,10 @@ DOFS = ("Sway", "Heave", "Roll")
 _GEOM_TOL = 1e-9
 #: Gap between the lid ends and the hull, in waterline panel lengths (see module notes).
 _LID_GAP = 1.0
+#: Default lid: at least this many panels per hull (see :func:`_lid_count`) ...
+_LID_PANELS = 16
+#: ... or panels this many times the hull's mean panel length, whichever is more.
+_LID_COARSENING = 4.0
 
 
 # --------------------------------------------------------------------------- geometry
@@ -115,14 +119,17 @@ def _lid_count(v, lid_panels, gap):
         if n < 1:
             raise ValueError(f"lid_panels must be >= 1, got {lid_panels}")
         return n
-    # lid panels of the hull's mean panel length: the lid only suppresses the interior resonance, so it
-    # need not follow the corner clustering of the waterline panels; measured on 10 x 4 m and 2 x 1 m
-    # rectangles (vs eigenfunctions), the semicircle (vs Ursell) and at 1.9 rad/s on the 10 x 4 m
-    # rectangle (energy, Haskind), lids of the waterline panels' length and of twice the mean length
-    # agree to < 1e-5 of the peaks, at up to half the cost
+    # The lid only suppresses the interior resonance, so it need not follow the hull's panelling:
+    # _LID_PANELS panels, or panels _LID_COARSENING times the hull's mean panel length when that gives
+    # more (hulls panelled for short waves), and never more than panels of the mean length (the former
+    # default).  Measured against 512-panel solutions (tests/test_sections_speed.py): on 2 x 1 m
+    # rectangle and triangle sections, 64-128 hull panels, 0.3 rad/s to 1.01 x the fourth irregular
+    # frequency, deep and d = 2 m, the change from lids of the mean panel length (31-90 panels) is
+    # <= 6.3e-4 of each curve's peak, against discretisation errors of 1.0e-3-4.8e-3; up to 2.5 x the
+    # 8th irregular frequency at 256 hull panels, 16 lid panels would add 1e-3 (hence the coarsening rule).
     seg = np.hypot(*np.diff(v, axis=0).T)
-    h = float(np.mean(seg))
-    return max(2, int(np.ceil(width / h - 1e-9)))
+    n_mean = max(2, int(np.ceil(width / float(np.mean(seg)) - 1e-9)))
+    return min(n_mean, max(_LID_PANELS, int(np.ceil(n_mean / _LID_COARSENING))))
 
 
 class PanelSection:
@@ -139,8 +146,10 @@ class PanelSection:
     irregular_frequency_removal : bool, default False
         Add lid panels on the interior waterline of each surface-piercing hull.
     lid_panels : int or sequence of int, optional
-        Lid panel counts (per hull); default: lid panels of the hull's mean
-        panel length.
+        Lid panel counts (per hull); default: 16, or panels 4 times the hull's
+        mean panel length if that gives more, but never more panels than of the
+        mean panel length (measured: changes results by <= 6.3e-4 of each
+        curve's peak from a lid of the mean panel length, see :func:`_lid_count`).
 
     Attributes
     ----------
@@ -214,6 +223,19 @@ class PanelSection:
             inside = _points_in_polygon(others, poly)
             if np.any(inside):
                 raise ValueError(f"hull {i} overlaps another hull")
+
+    def _gauss_points(self, n, body_only):
+        """Gauss-Legendre points ``q`` (panels, n, 2) and weights times panel length ``wl`` (cached)."""
+        cache = self.__dict__.setdefault("_gauss_cache", {})
+        key = (int(n), bool(body_only))
+        if key not in cache:
+            x, w = green.gauss_legendre(n)
+            t = 0.5 * (x + 1)
+            s = self.body if body_only else slice(None)
+            a, b, ell = self.a[s], self.b[s], self.lengths[s]
+            q = a[:, None, :] + (b - a)[:, None, :] * t[None, :, None]
+            cache[key] = (q, 0.5 * w[None, :] * ell[:, None])
+        return cache[key]
 
     @property
     def body(self):
@@ -297,12 +319,12 @@ class SourceSolution:
         Potential at the body collocation points, m^2/s per (m/s).
     """
 
-    def __init__(self, section, omega, g, sigma, S):
+    def __init__(self, section, omega, g, sigma, S, wavenumber_=None):
         self.section = section
         self.omega = float(omega)
         self.g = float(g)
         self.nu = self.omega**2 / self.g
-        self.wavenumber = float(wavenumber(self.omega, section.water_depth, self.g))
+        self.wavenumber = float(wavenumber(self.omega, section.water_depth, self.g) if wavenumber_ is None else wavenumber_)
         self.sigma = sigma
         self.potential = S[section.body] @ sigma
 
@@ -340,11 +362,8 @@ class SourceSolution:
         s = self.section
         k = self.wavenumber
         d = s.water_depth
-        x, w = np.polynomial.legendre.leggauss(8)
-        t = 0.5 * (x + 1)
-        q = s.a[:, None, :] + (s.b - s.a)[:, None, :] * t[None, :, None]
+        q, wl = s._gauss_points(8, body_only=False)
         eta, zeta = q[..., 0], q[..., 1]
-        wl = 0.5 * w[None, :] * s.lengths[:, None]
         if np.isfinite(d):
             kd = k * d
             e2 = np.exp(-2 * kd)
@@ -451,13 +470,7 @@ def _cached_section(hulls, water_depth, irregular_frequency_removal, lid_panels=
 
 
 def _panel_gauss(section, n=6):
-    x, w = np.polynomial.legendre.leggauss(n)
-    t = 0.5 * (x + 1)
-    s = section.body
-    a, b, ell = section.a[s], section.b[s], section.lengths[s]
-    q = a[:, None, :] + (b - a)[:, None, :] * t[None, :, None]
-    wl = 0.5 * w[None, :] * ell[:, None]
-    return q, wl
+    return section._gauss_points(n, body_only=True)
 
 
 def radiation_and_diffraction(
@@ -498,7 +511,7 @@ def radiation_and_diffraction(
     irregular_frequency_removal : bool, default False
         Ohmatsu (1975) lid on each surface-piercing hull.
     lid_panels : int, optional
-        Lid panel count per hull (default: panels of the hull's mean panel length).
+        Lid panel count per hull (default: see :class:`PanelSection`).
 
     Returns
     -------
@@ -548,11 +561,15 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
 
     # incident wave at the collocation points (RHS) and at Gauss points (forces)
     beta = np.pi / 2
-    vel0 = airy_waves_velocity(0.0, mid[:, 0], mid[:, 1], omega, beta, d, g)
-    dphi0_dn = vel0[:, 1] * nrm[:, 0] + vel0[:, 2] * nrm[:, 1]
     q, wl = _panel_gauss(section)
+    ng = q.shape[1]
+    # incident velocity at the collocation points and the Gauss points in one call
+    pts = np.concatenate([mid, q.reshape(-1, 2)])
+    vel0_all = airy_waves_velocity(0.0, pts[:, 0], pts[:, 1], omega, beta, d, g)
+    vel0 = vel0_all[:nb]
+    dphi0_dn = vel0[:, 1] * nrm[:, 0] + vel0[:, 2] * nrm[:, 1]
     phi0_q = airy_waves_potential(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
-    vel0_q = airy_waves_velocity(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
+    vel0_q = vel0_all[nb:].reshape(nb, ng, 3)
     dphi0_dn_q = vel0_q[..., 1] * nrm[:, 0:1] + vel0_q[..., 2] * nrm[:, 1:2]
     nq = np.stack(
         [np.broadcast_to(nrm[:, 0:1], q.shape[:2]), np.broadcast_to(nrm[:, 1:2], q.shape[:2]),
@@ -563,7 +580,7 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
     rhs[:nb, :3] = nmodes
     rhs[:nb, 3] = -dphi0_dn
     sigma = lu_solve(lu, rhs)
-    sol = SourceSolution(section, omega, g, sigma, S)
+    sol = SourceSolution(section, omega, g, sigma, S, wavenumber(omega, d, g))
     phi = sol.potential  # (nb, 4)
     phi_r = phi[:, :3]
     phi_d = phi[:, 3]

@@ -44,6 +44,7 @@ normal component); the jump ``+sigma/2`` on the side the normal points to is
 added by the solver.
 """
 
+import functools
 import logging
 import math
 
@@ -78,6 +79,12 @@ _INV_2PI = 0.5 / math.pi
 #: k-quadrature (1e-14), the slower reference path the closed forms and the reduced quadrature are
 #: tested against; False (default): closed-form panel integrals (:func:`deep_wave_panel_integrals`).
 REFERENCE_QUADRATURE = False
+#: (Gauss points per piece, k d at which the k-integral of the finite-depth correction stops beyond k0)
+#: of the panel matrices: (6, 20) changes the influence matrices by <= 1e-8 of their largest entry
+#: against the reference (10, 32) (rectangle 2 x 1 m, d = 2 m, nu = 0.01-10 1/m; tests/test_sections_speed.py)
+#: with 2.5 times fewer nodes.
+_FD_QUADRATURE = (6, 20.0)
+_FD_QUADRATURE_REFERENCE = (10, 32.0)
 
 # --------------------------------------------------------------------------- complex E1
 
@@ -485,7 +492,20 @@ def green_finite_depth_series(y, z, eta, zeta, nu, water_depth, n_terms=None):
 # --------------------------------------------------------------------------- finite depth: wavenumber integral
 
 
-def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
+@functools.lru_cache(maxsize=32)
+def _gauss_legendre(n):
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.flags.writeable = False
+    w.flags.writeable = False
+    return x, w
+
+
+def gauss_legendre(n):
+    """Gauss-Legendre nodes and weights on [-1, 1] (``numpy.polynomial.legendre.leggauss``, cached, read-only)."""
+    return _gauss_legendre(int(n))
+
+
+def finite_depth_nodes(nu, water_depth, width, n_per_piece=10, tail=32.0):
     """Quadrature in k for the finite-depth correction D (see module docstring).
 
     Gauss-Legendre pieces on [0, nu], [nu, k0], [k0, K] (poles at the piece
@@ -518,7 +538,7 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
     width = max(float(width), 1e-12 * d)
     k0 = float(wavenumber(np.sqrt(nu), d, g=1.0))
     lmax = min(2.0 / d, 4.0 / width)
-    xg, wg = np.polynomial.legendre.leggauss(n_per_piece)
+    xg, wg = gauss_legendre(n_per_piece)
     poles = k0 * d < 40.0
     # All nodes are kept as offsets delta = k - k0 from the pole k0, so that the
     # kernel denominators near the two (possibly nearly coincident) poles are
@@ -526,7 +546,7 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
     # by the dispersion relation.
     f0 = (k0 + nu) * np.exp(-2 * k0 * d)
     if poles:
-        kmax = k0 + 32.0 / d
+        kmax = k0 + tail / d
         segments = [(-k0, -f0), (-f0, 0.0)] if f0 > 1e-12 * k0 else [(-k0, 0.0)]
         lo = 0.0
         while lo < kmax - k0:
@@ -535,20 +555,21 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
             segments.append((lo, hi))
             lo = hi
     else:
-        kmax = 40.0 / d
+        kmax = (tail + 8.0) / d
         segments = [(-k0, kmax - k0)]
-    ds, ws = [], []
+    starts, ends = [], []
     for lo, hi in segments:
         m = max(1, int(np.ceil((hi - lo) / lmax)))
         e = np.linspace(lo, hi, m + 1)
         e[0], e[-1] = lo, hi
-        for p0, p1 in zip(e[:-1], e[1:]):
-            half = 0.5 * (p1 - p0)
-            # offsets measured from the nearer end, for relative accuracy next to a pole
-            ds.append(np.where(xg < 0, p0 + half * (1 + xg), p1 - half * (1 - xg)))
-            ws.append(half * wg)
-    delta = np.concatenate(ds)
-    w = np.concatenate(ws)
+        starts.append(e[:-1])
+        ends.append(e[1:])
+    p0 = np.concatenate(starts)[:, None]
+    p1 = np.concatenate(ends)[:, None]
+    half = 0.5 * (p1 - p0)
+    # offsets measured from the nearer end, for relative accuracy next to a pole
+    delta = np.where(xg[None, :] < 0, p0 + half * (1 + xg[None, :]), p1 - half * (1 - xg[None, :])).ravel()
+    w = (half * wg[None, :]).ravel()
     k = k0 + delta
     e2d = np.exp(-2 * delta * d)
     # Delta(k) = (k - nu) - (k + nu) e^{-2kd} = delta + f0 - (k + nu) e^{-2kd}
@@ -654,6 +675,123 @@ def _source_factors(nodes, a, b):
     Qc = 0.5 * (integral(kc, 1.0, 0.0) + integral(kc, -1.0, 2 * d))
     Qe = integral(ke, 1.0, 0.0)
     return np.concatenate([Qc, Qe], axis=0), ell
+
+
+@nb.njit(cache=True)
+def _expm1_over_x_scalar(x):
+    """(e^x - 1)/x for complex x, Taylor series below |x| = 0.05 (error < 1e-16)."""
+    if abs(x) < 0.05:
+        acc = 1.0 + 0.0j
+        term = 1.0 + 0.0j
+        for m in range(2, 10):
+            term = term * x / m
+            acc += term
+        return acc
+    return (np.exp(x) - 1.0) / x
+
+
+@nb.njit(cache=True)
+def _fd_field_column(A, i, n, M, col, c, s, C, Sh, k, nyi, nzi):
+    A[i, col] = c * C
+    A[i, M + col] = s * C
+    # d/dn of e^{iky} C(z): k e^{iky} (i n_y C + n_z Sh)
+    gr = k * nzi * Sh
+    gi = k * nyi * C
+    A[n + i, col] = c * gr - s * gi
+    A[n + i, M + col] = s * gr + c * gi
+
+
+@nb.njit(cache=True)
+def _fd_panel_integral(gA, gB, c, ell):
+    """``int_0^ell g(s) ds`` for ``g = gA e^{c s}``, ``gB = g(ell)``: ``(gB - gA)/c``, or its Taylor form for small c ell."""
+    x = c * ell
+    if abs(x) < 0.05:
+        return gA * ell * _expm1_over_x_scalar(x)
+    return (gB - gA) / c
+
+
+@nb.njit(cache=True)
+def _finite_depth_real_factors(py, pz, ny, nz, ay, az, by, bz, kc, ke, poles, cr, d, A, B, Qpole):
+    """Real factor matrices of the finite-depth correction, ``D = -(1/pi) A @ B`` (:func:`panel_influence`).
+
+    Columns m < nc: the 'cosh' family at kc[m], then the 'exp' family at ke (both families share
+    the quadrature nodes; with ``poles`` the last column of each is k0 and nu respectively).  Rows
+    of A: field points 0..n-1 (potential factor P) then n..2n-1 (normal-derivative factor);
+    ``A = [Re P, Im P]``, ``B = [cr Re Q; -cr Im Q]`` so that ``A @ B = Re(P diag(cr) Q)``.
+    The source factors Q are exact integrals of exponentials along each panel; end values are
+    shared by consecutive panels with a common vertex.  Qpole gets the pole columns' Q.
+    """
+    n = py.size
+    npan = ay.size
+    nc = kc.size
+    ne = ke.size
+    M = nc + ne
+    nk = nc - 1 if poles else nc
+    # the wavenumbers in use: the nodes, then (poles) k0 and nu
+    nw = nk + 2 if poles else nk
+    kw = np.empty(nw)
+    kw[:nk] = kc[:nk]
+    if poles:
+        kw[nk] = kc[nc - 1]
+        kw[nk + 1] = ke[ne - 1]
+    e2kd = np.exp(-2.0 * d * kw)
+    for i in range(n):
+        y = py[i]
+        z = pz[i]
+        nyi = ny[i]
+        nzi = nz[i]
+        for m in range(nw):
+            k = kw[m]
+            ez = math.exp(k * z)
+            c = math.cos(k * y)
+            s = math.sin(k * y)
+            if m < nk or m == nk:
+                em = e2kd[m] / ez  # e^{-k (z + 2d)}
+                col = m if m < nk else nc - 1
+                _fd_field_column(A, i, n, M, col, c, s, 0.5 * (ez + em), 0.5 * (ez - em), k, nyi, nzi)
+            if m < nk or m == nk + 1:
+                col = nc + m if m < nk else M - 1
+                _fd_field_column(A, i, n, M, col, c, s, ez, ez, k, nyi, nzi)
+    g1 = np.empty(nw, np.complex128)  # e^{k zeta - i k eta} at the previous panel's end
+    g2 = np.empty(nw, np.complex128)  # e^{-k (zeta + 2d) - i k eta}
+    for j in range(npan):
+        ty = by[j] - ay[j]
+        tz = bz[j] - az[j]
+        ell = math.sqrt(ty * ty + tz * tz)
+        ty /= ell
+        tz /= ell
+        shared = j > 0 and ay[j] == by[j - 1] and az[j] == bz[j - 1]
+        for m in range(nw):
+            k = kw[m]
+            if shared:
+                gA1 = g1[m]
+                gA2 = g2[m]
+            else:
+                ph = complex(math.cos(k * ay[j]), -math.sin(k * ay[j]))
+                e1 = math.exp(k * az[j])
+                gA1 = ph * e1
+                gA2 = ph * (e2kd[m] / e1)
+            ph = complex(math.cos(k * by[j]), -math.sin(k * by[j]))
+            e1 = math.exp(k * bz[j])
+            gB1 = ph * e1
+            gB2 = ph * (e2kd[m] / e1)
+            g1[m] = gB1
+            g2[m] = gB2
+            q1 = _fd_panel_integral(gA1, gB1, complex(k * tz, -k * ty), ell)
+            if m < nk or m == nk:
+                q2 = _fd_panel_integral(gA2, gB2, complex(-k * tz, -k * ty), ell)
+                qc = 0.5 * (q1 + q2)  # e^{-kd} cosh k(zeta + d) = (e^{k zeta} + e^{-k(zeta + 2d)}) / 2
+                col = m if m < nk else nc - 1
+                B[col, j] = cr[col] * qc.real
+                B[M + col, j] = -cr[col] * qc.imag
+                if m == nk:
+                    Qpole[0, j] = qc
+            if m < nk or m == nk + 1:
+                col = nc + m if m < nk else M - 1
+                B[col, j] = cr[col] * q1.real
+                B[M + col, j] = -cr[col] * q1.imag
+                if m == nk + 1:
+                    Qpole[1, j] = q1
 
 
 def _column_coefficients(nodes):
@@ -1155,6 +1293,37 @@ def deep_wave_panel_integrals(points, a, b, nu):
     return W, Wy, nu * W
 
 
+def _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn_out):
+    """Finite-depth correction D of the potential (returned) and of the normal derivative (``dn_out[0]``).
+
+    Same sum as in :func:`panel_influence`'s general path, with the factor matrices built in
+    one numba pass (:func:`_finite_depth_real_factors`) and one real matrix product.
+    """
+    k = nodes["k"]
+    poles = nodes["poles"]
+    kc = np.concatenate([k, [nodes["k0"]]]) if poles else k
+    ke = np.concatenate([k, [nodes["nu"]]]) if poles else k
+    n = p.shape[0]
+    M = kc.size + ke.size
+    A = np.empty((2 * n, 2 * M))
+    B = np.empty((2 * M, a.shape[0]))
+    Qpole = np.zeros((2, a.shape[0]), complex)
+    _finite_depth_real_factors(np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
+                               np.ascontiguousarray(normals[:, 0]), np.ascontiguousarray(normals[:, 1]),
+                               np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
+                               np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+                               kc, ke, bool(poles), np.ascontiguousarray(cr), float(nodes["d"]), A, B, Qpole)
+    D = (-_INV_PI) * (A @ B)
+    D = D.astype(complex)
+    if poles:
+        for m, c in ((kc.size - 1, ci[kc.size - 1]), (M - 1, ci[-1])):
+            q = Qpole[0] if m == kc.size - 1 else Qpole[1]
+            D.imag -= c * (np.outer(A[:, m], q.real) - np.outer(A[:, M + m], q.imag))
+    ell = np.hypot(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1])
+    dn_out[0] = D[n:]
+    return D[:n] - _INV_PI * nodes["c0"] * ell[None, :]
+
+
 def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=None, tol=1e-9):
     """Potential and gradient at field points of unit-strength constant source panels.
 
@@ -1214,8 +1383,14 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
         grads = [Sy, Sz]
     if np.isfinite(d):
         allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
-        nodes = finite_depth_nodes(nu, d, np.ptp(allx))
+        n_per_piece, tail = _FD_QUADRATURE_REFERENCE if REFERENCE_QUADRATURE else _FD_QUADRATURE
+        nodes = finite_depth_nodes(nu, d, np.ptp(allx), n_per_piece, tail)
         cr, ci = _column_coefficients(nodes)
+        if normals is not None and not REFERENCE_QUADRATURE:
+            dn = [None]
+            S += _finite_depth_matrices(nodes, cr, ci, p, n, a, b, dn)
+            grads[0] += dn[0]
+            return (S, *grads)
         factors = finite_depth_correction_factors(nodes, p[:, 0], p[:, 1], normals)
         rows = (factors[0],) + (factors[3:] if normals is not None else factors[1:3])
         Q, ell2 = _source_factors(nodes, a, b)
