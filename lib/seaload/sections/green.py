@@ -1367,6 +1367,16 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
         S = _INV_2PI * (rankine[0] + rankine[3]) + cst * ell[None, :] + R
         Sy = _INV_2PI * (rankine[1] + rankine[4]) + Ry
         Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * _INV_PI * rankine[3] + nu * cst * ell[None, :] + Rz
+    elif normals is not None:
+        # the solver's call: S and the normal derivative, assembled in one pass
+        W, Wy, _ = deep_wave_panel_integrals(p, a, b, nu)
+        n = np.asarray(normals, float).reshape(-1, 2)
+        S = np.empty_like(W)
+        Sn = np.empty_like(W)
+        _combine_normal(rankine, W, Wy, nu, np.ascontiguousarray(n[:, 0]), np.ascontiguousarray(n[:, 1]), ell, d, S, Sn)
+        if np.isfinite(d):
+            _add_finite_depth(S, [Sn], nu, d, p, a, b, n)
+        return S, Sn
     else:
         W, Wy, _ = deep_wave_panel_integrals(p, a, b, nu)
         S = _INV_2PI * (rankine[0] - rankine[3]) + W
@@ -1382,28 +1392,54 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
     else:
         grads = [Sy, Sz]
     if np.isfinite(d):
-        allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
-        n_per_piece, tail = _FD_QUADRATURE_REFERENCE if REFERENCE_QUADRATURE else _FD_QUADRATURE
-        nodes = finite_depth_nodes(nu, d, np.ptp(allx), n_per_piece, tail)
-        cr, ci = _column_coefficients(nodes)
-        if normals is not None and not REFERENCE_QUADRATURE:
-            dn = [None]
-            S += _finite_depth_matrices(nodes, cr, ci, p, n, a, b, dn)
-            grads[0] += dn[0]
-            return (S, *grads)
-        factors = finite_depth_correction_factors(nodes, p[:, 0], p[:, 1], normals)
-        rows = (factors[0],) + (factors[3:] if normals is not None else factors[1:3])
-        Q, ell2 = _source_factors(nodes, a, b)
-        n = p.shape[0]
-        P = np.vstack(rows)
-        # Re[P diag(c) Q] as one real matrix product (half the work of a complex one)
-        Qc = cr[:, None] * Q
-        D = (-_INV_PI) * (np.hstack([P.real, P.imag]) @ np.vstack([Qc.real, -Qc.imag]))
-        D = D.astype(complex)
-        if nodes["poles"]:
-            idx = np.nonzero(ci)[0]
-            D -= 1j * ((P[:, idx] * ci[idx][None, :]) @ Q[idx, :]).real
-        S += D[:n] - _INV_PI * nodes["c0"] * ell2[None, :]
-        for m, g_ in enumerate(grads):
-            g_ += D[(m + 1) * n:(m + 2) * n]
+        _add_finite_depth(S, grads, nu, d, p, a, b, normals)
     return (S, *grads)
+
+
+@nb.njit(cache=True)
+def _combine_normal(R, W, Wy, nu, ny, nz, ell, d, S, Sn):
+    """``S = (1/2pi)(L - L1) + W`` and its normal derivative (+ the sea-bed image for finite d), in one pass."""
+    n, p = W.shape
+    fin = d < np.inf
+    ld = math.log(d) if fin else 0.0
+    for i in range(n):
+        for j in range(p):
+            w = W[i, j]
+            s = _INV_2PI * (R[0, i, j] - R[3, i, j]) + w
+            gy = _INV_2PI * (R[1, i, j] + R[4, i, j]) + Wy[i, j]
+            gz = _INV_2PI * (R[2, i, j] + R[5, i, j]) + nu * w
+            if fin:
+                s += _INV_2PI * (R[6, i, j] - ld * ell[j])
+                gy += _INV_2PI * R[7, i, j]
+                gz += _INV_2PI * R[8, i, j]
+            S[i, j] = s
+            Sn[i, j] = ny[i] * gy + nz[i] * gz
+
+
+def _add_finite_depth(S, grads, nu, d, p, a, b, normals):
+    """Add the finite-depth correction D (module docstring) to S and to the gradients (or the normal derivative), in place."""
+    allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
+    n_per_piece, tail = _FD_QUADRATURE_REFERENCE if REFERENCE_QUADRATURE else _FD_QUADRATURE
+    nodes = finite_depth_nodes(nu, d, np.ptp(allx), n_per_piece, tail)
+    cr, ci = _column_coefficients(nodes)
+    if normals is not None and not REFERENCE_QUADRATURE:
+        dn = [None]
+        S += _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn)
+        grads[0] += dn[0]
+        return
+    factors = finite_depth_correction_factors(nodes, p[:, 0], p[:, 1], normals)
+    rows = (factors[0],) + (factors[3:] if normals is not None else factors[1:3])
+    Q, ell2 = _source_factors(nodes, a, b)
+    n = p.shape[0]
+    P = np.vstack(rows)
+    # Re[P diag(c) Q] as one real matrix product (half the work of a complex one)
+    Qc = cr[:, None] * Q
+    D = (-_INV_PI) * (np.hstack([P.real, P.imag]) @ np.vstack([Qc.real, -Qc.imag]))
+    D = D.astype(complex)
+    if nodes["poles"]:
+        idx = np.nonzero(ci)[0]
+        D -= 1j * ((P[:, idx] * ci[idx][None, :]) @ Q[idx, :]).real
+    S += D[:n] - _INV_PI * nodes["c0"] * ell2[None, :]
+    for m, g_ in enumerate(grads):
+        g_ += D[(m + 1) * n:(m + 2) * n]
+
