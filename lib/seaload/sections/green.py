@@ -80,10 +80,12 @@ _INV_2PI = 0.5 / math.pi
 #: tested against; False (default): closed-form panel integrals (:func:`deep_wave_panel_integrals`).
 REFERENCE_QUADRATURE = False
 #: (Gauss points per piece, k d at which the k-integral of the finite-depth correction stops beyond k0)
-#: of the panel matrices: (6, 20) changes the influence matrices by <= 1e-8 of their largest entry
-#: against the reference (10, 32) (rectangle 2 x 1 m, d = 2 m, nu = 0.01-10 1/m; tests/test_sections_speed.py)
-#: with 2.5 times fewer nodes.
-_FD_QUADRATURE = (6, 20.0)
+#: of the solver's influence matrices (:func:`panel_influence` with ``normals``).  Against the reference
+#: (10, 32), on a 2 x 1 m rectangle with a 16-panel lid, d = 1.1 and 2 m, nu = 0.01-40 1/m: (8, 20)
+#: changes every entry by <= 8e-8 of itself and <= 3e-8 of the largest entry, with 1.3-1.9 times fewer
+#: nodes; (6, 20) would reach 4e-5 of an entry (too few points per oscillation of cos kX over a piece).
+#: Field evaluations (no ``normals``) keep the reference quadrature.  tests/test_sections_speed.py.
+_FD_QUADRATURE = (8, 20.0)
 _FD_QUADRATURE_REFERENCE = (10, 32.0)
 
 # --------------------------------------------------------------------------- complex E1
@@ -1419,10 +1421,11 @@ def _combine_normal(R, W, Wy, nu, ny, nz, ell, d, S, Sn):
 def _add_finite_depth(S, grads, nu, d, p, a, b, normals):
     """Add the finite-depth correction D (module docstring) to S and to the gradients (or the normal derivative), in place."""
     allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
-    n_per_piece, tail = _FD_QUADRATURE_REFERENCE if REFERENCE_QUADRATURE else _FD_QUADRATURE
+    fast = normals is not None and not REFERENCE_QUADRATURE  # the solver's matrices
+    n_per_piece, tail = _FD_QUADRATURE if fast else _FD_QUADRATURE_REFERENCE
     nodes = finite_depth_nodes(nu, d, np.ptp(allx), n_per_piece, tail)
     cr, ci = _column_coefficients(nodes)
-    if normals is not None and not REFERENCE_QUADRATURE:
+    if fast:
         dn = [None]
         S += _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn)
         grads[0] += dn[0]
