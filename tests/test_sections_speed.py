@@ -168,14 +168,14 @@ def test_default_lid_is_small_and_changes_results_less_than_the_discretisation(s
     # The default lid (16 panels here) against the former default (panels of the hull's mean length:
     # 31 rectangle, 45 triangle at 64 hull panels) and both against the converged answer (512 hull
     # panels, former default lid), deep water, 0.3 rad/s to 1.01 x the second irregular frequency
-    # (the lid is what removes them).  Measured (64 hull panels): change 6.1e-4 (triangle),
-    # 1.1e-4 (rectangle); discretisation error 4.7e-3 / 3.8e-3; error with the new lid within 1 % of
-    # the former's.
+    # (the lid is what removes them).  Measured (64 hull panels; new lid 23 / 16 panels, former 45 / 31):
+    # change 8.7e-5 (triangle), 5.8e-5 (rectangle); discretisation error 4.7e-3 / 3.8e-3; error with
+    # the new lid within 1 % of the former's.
     make = {"triangle": geometry.triangle, "rectangle": geometry.rectangle}[shape]
     w = rectangle_eigenfrequencies(2.0, 1.0, 2)[0]
     omegas = np.sort(np.concatenate([np.linspace(0.3, 3.5, 4), [0.99 * w[0], 1.01 * w[0], 0.99 * w[1], 1.01 * w[1]]]))
     new, n_new = _coefficient_curves(make(2.0, 1.0, n_panels=64), np.inf, omegas)
-    assert n_new == 16  # fixed size: 16 panels at 64 hull panels (the former default grew with N)
+    assert n_new <= 24  # 16 (rectangle), 23 (triangle) at 64 hull panels; the former default: 31, 45
     monkeypatch.setattr(bem, "_LID_PANELS", 10**6)  # the former default: panels of the mean hull panel length
     old, n_old = _coefficient_curves(make(2.0, 1.0, n_panels=64), np.inf, omegas)
     converged, _ = _coefficient_curves(make(2.0, 1.0, n_panels=512), np.inf, omegas)
@@ -191,9 +191,10 @@ def test_default_lid_is_small_and_changes_results_less_than_the_discretisation(s
 
 
 def test_default_lid_count_rule():
-    # 16 panels while the hull's mean panel length gives more; a quarter of that count for fine hulls
+    # 16 panels while the hull's mean panel length gives more; half of that count for fine hulls
     # (measured at 256 hull panels up to 2.5 x the 8th irregular frequency: 16 lid panels added 1e-3
-    # of the peak, 45 panels none); never more than the former default; an explicit count is kept.
+    # of the peak, 45 panels none; a 20 x 9 m rectangle at lambda = 3.9 m needs > 17); never more
+    # than the former default; an explicit count is kept.
     v = np.array([[1.0, 0.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 0.0]])
 
     def contour(n_side):
@@ -207,7 +208,7 @@ def test_default_lid_count_rule():
     for n_side in (4, 16, 32, 64, 128):
         ps = bem.PanelSection([contour(n_side)], irregular_frequency_removal=True)
         counts[4 * n_side] = ps.n_panels - ps.n_body
-    assert counts[16] < 16 and counts[64] == counts[128] == 16
-    assert 16 < counts[256] < 40 and counts[512] > counts[256]
+    assert counts[16] < 16 and counts[64] == 16
+    assert 16 < counts[128] <= 33 and counts[512] > counts[256] > counts[128]
     ps = bem.PanelSection([contour(16)], irregular_frequency_removal=True, lid_panels=40)
     assert ps.n_panels - ps.n_body == 40

@@ -43,7 +43,7 @@ import numpy as np
 from scipy.linalg import lu_factor, lu_solve
 
 from ..constants import DEFAULTS
-from ..waves import airy_waves_potential, airy_waves_velocity, group_velocity, wavenumber
+from ..waves import airy_waves_velocity, group_velocity, wavenumber
 from . import green
 from .geometry import check_panelling
 
@@ -68,7 +68,7 @@ _LID_GAP = 1.0
 #: Default lid: at least this many panels per hull (see :func:`_lid_count`) ...
 _LID_PANELS = 16
 #: ... or panels this many times the hull's mean panel length, whichever is more.
-_LID_COARSENING = 4.0
+_LID_COARSENING = 2.0
 
 
 # --------------------------------------------------------------------------- geometry
@@ -121,12 +121,14 @@ def _lid_count(v, lid_panels, gap):
         return n
     # The lid only suppresses the interior resonance, so it need not follow the hull's panelling:
     # _LID_PANELS panels, or panels _LID_COARSENING times the hull's mean panel length when that gives
-    # more (hulls panelled for short waves), and never more than panels of the mean length (the former
-    # default).  Measured against 512-panel solutions (tests/test_sections_speed.py): on 2 x 1 m
-    # rectangle and triangle sections, 64-128 hull panels, 0.3 rad/s to 1.01 x the fourth irregular
-    # frequency, deep and d = 2 m, the change from lids of the mean panel length (31-90 panels) is
-    # <= 6.3e-4 of each curve's peak, against discretisation errors of 1.0e-3-4.8e-3; up to 2.5 x the
-    # 8th irregular frequency at 256 hull panels, 16 lid panels would add 1e-3 (hence the coarsening rule).
+    # more, and never more than panels of the mean length (the former default).  The hull panels are
+    # sized for the shortest wavelength (geometry.auto_panel_size), so the lid keeps half their panels
+    # per wavelength.  Measured against 512-panel solutions (tests/test_sections_speed.py): 2 x 1 m
+    # rectangle and triangle, 64-128 hull panels, 0.3 rad/s to 1.01 x the fourth irregular frequency,
+    # deep and d = 2 m: lids of 16-24 panels change the results from the former default (31-90 panels)
+    # by <= 2.7e-4 of each curve's peak, against discretisation errors of 1.0e-3-4.8e-3.  A quarter
+    # of the hull's panels per wavelength was too few: on a 20 x 9 m rectangle at omega = 4 rad/s
+    # (lambda = 3.9 m, 17 lid panels of 1.2 m) the heave damping, 1e-7 of a33, came out negative.
     seg = np.hypot(*np.diff(v, axis=0).T)
     n_mean = max(2, int(np.ceil(width / float(np.mean(seg)) - 1e-9)))
     return min(n_mean, max(_LID_PANELS, int(np.ceil(n_mean / _LID_COARSENING))))
@@ -146,9 +148,9 @@ class PanelSection:
     irregular_frequency_removal : bool, default False
         Add lid panels on the interior waterline of each surface-piercing hull.
     lid_panels : int or sequence of int, optional
-        Lid panel counts (per hull); default: 16, or panels 4 times the hull's
+        Lid panel counts (per hull); default: 16, or panels twice the hull's
         mean panel length if that gives more, but never more panels than of the
-        mean panel length (measured: changes results by <= 6.3e-4 of each
+        mean panel length (measured: changes results by <= 2.7e-4 of each
         curve's peak from a lid of the mean panel length, see :func:`_lid_count`).
 
     Attributes
@@ -568,8 +570,10 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
     vel0_all = airy_waves_velocity(0.0, pts[:, 0], pts[:, 1], omega, beta, d, g)
     vel0 = vel0_all[:nb]
     dphi0_dn = vel0[:, 1] * nrm[:, 0] + vel0[:, 2] * nrm[:, 1]
-    phi0_q = airy_waves_potential(0.0, q[..., 0], q[..., 1], omega, beta, d, g)
+    k = wavenumber(omega, d, g)
     vel0_q = vel0_all[nb:].reshape(nb, ng, 3)
+    # beam seas: v = i k phi_0 (d/dy of e^{iky}), so phi_0 needs no third evaluation of the dispersion relation
+    phi0_q = vel0_q[..., 1] / (1j * k)
     dphi0_dn_q = vel0_q[..., 1] * nrm[:, 0:1] + vel0_q[..., 2] * nrm[:, 1:2]
     nq = np.stack(
         [np.broadcast_to(nrm[:, 0:1], q.shape[:2]), np.broadcast_to(nrm[:, 1:2], q.shape[:2]),
@@ -580,7 +584,7 @@ def _radiation_and_diffraction(section, omega, *, rho=DEFAULTS["rho"], g=DEFAULT
     rhs[:nb, :3] = nmodes
     rhs[:nb, 3] = -dphi0_dn
     sigma = lu_solve(lu, rhs)
-    sol = SourceSolution(section, omega, g, sigma, S, wavenumber(omega, d, g))
+    sol = SourceSolution(section, omega, g, sigma, S, k)
     phi = sol.potential  # (nb, 4)
     phi_r = phi[:, :3]
     phi_d = phi[:, 3]
