@@ -28,7 +28,7 @@ def _exact_H(w):
 def test_tabulated_H_matches_exp1_over_the_solver_range():
     # w = nu (Y + i|X|) in the second quadrant: |w| from 1e-4 (low frequency, near the free surface) to
     # 60 (short waves, wide sections); the tables cover |Re w|, Im w <= 24, the small-|w| series |w| < 0.5,
-    # the exact routine the rest.  Measured: 6e-14 relative at most (Taylor cells, 20 terms).
+    # the exact routine the rest.  Measured: 1.3e-14 relative at most (Taylor cells, 14 terms).
     rng = np.random.default_rng(1)
     r = np.concatenate([10 ** rng.uniform(-4, np.log10(60), 20000), [0.5, 0.4999999, 2.0, 24.0]])
     th = np.concatenate([rng.uniform(np.pi / 2, np.pi, 20000), [np.pi, np.pi / 2, 0.75 * np.pi, np.pi]])

@@ -1118,8 +1118,11 @@ def _taylor_table_H(x0, h, n, nterms):
     return tab
 
 
-_TABH_COARSE = _taylor_table_H(-_COARSE_H * _COARSE_N, _COARSE_H, _COARSE_N, _TAY_N)
-_TABH_FINE = _taylor_table_H(-_FINE_H * _FINE_N, _FINE_H, _FINE_N, _TAY_N)
+# Cells of half the size of F's (0.25 on [-24, 0] x [0, 24], 0.0625 on [-2, 0] x [0, 2]): within a cell
+# |w - w0| <= 0.097 |w0|, so 14 terms reach ~1e-14 (measured 1.3e-14 relative against exp1, tests/test_sections_speed.py).
+_H_TAY_N = 14
+_TABH_COARSE = _taylor_table_H(-24.0, 0.25, 96, _H_TAY_N)
+_TABH_FINE = _taylor_table_H(-2.0, 0.0625, 32, _H_TAY_N)
 
 
 def _small_w_coefficients(n=15):
@@ -1166,19 +1169,19 @@ def _wave_H_fast(w, tc, tf):
     if x * x + y * y < 0.25:
         return _wave_H_small(w, _SMALL_P, _SMALL_Q)
     if x >= -2.0 and y <= 2.0:
-        ix = min(int((x + 2.0) * 8.0), 15)
-        iy = min(int(y * 8.0), 15)
-        hh = complex(x - (-2.0 + (ix + 0.5) * 0.125), y - (iy + 0.5) * 0.125)
+        ix = min(int((x + 2.0) * 16.0), 31)
+        iy = min(int(y * 16.0), 31)
+        hh = complex(x - (-2.0 + (ix + 0.5) * 0.0625), y - (iy + 0.5) * 0.0625)
         tab = tf
     elif x >= -24.0 and y <= 24.0:
-        ix = min(int((x + 24.0) * 2.0), 47)
-        iy = min(int(y * 2.0), 47)
-        hh = complex(x - (-24.0 + (ix + 0.5) * 0.5), y - (iy + 0.5) * 0.5)
+        ix = min(int((x + 24.0) * 4.0), 95)
+        iy = min(int(y * 4.0), 95)
+        hh = complex(x - (-24.0 + (ix + 0.5) * 0.25), y - (iy + 0.5) * 0.25)
         tab = tc
     else:
         return _wave_FH(w)[1]
-    acc = tab[ix, iy, _TAY_N - 1]
-    for m in range(_TAY_N - 2, -1, -1):
+    acc = tab[ix, iy, _H_TAY_N - 1]
+    for m in range(_H_TAY_N - 2, -1, -1):
         acc = acc * hh + tab[ix, iy, m]
     return acc
 
