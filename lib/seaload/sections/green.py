@@ -36,9 +36,15 @@ Panel integrals
 ---------------
 A constant-strength straight panel from A to B: the Rankine parts
 ``ln r, ln r1, ln r2`` are integrated analytically (:func:`log_panel_integrals`);
-the remaining smooth part by Gauss-Legendre quadrature whose order grows as the
-field point approaches the panel's free-surface image (panels split at the
-closest point when very near).  Self-panel convention: the potential gradient
+so is the deep-water wave part, since ``F = dH/dw`` with ``H = F + ln w + gamma``
+and w is linear along a panel on either side of X = 0
+(:func:`deep_wave_panel_integrals`; H from Taylor tables, 1e-14).  The former
+Gauss-Legendre quadrature of the smooth part, whose order grows as the field
+point approaches the panel's free-surface image
+(:func:`deep_regular_panel_integrals`), is kept as the reference path
+(``REFERENCE_QUADRATURE``).  The finite-depth correction D is a k-quadrature of
+separable factors (above); the solver's matrices use a shorter one
+(``_FD_QUADRATURE``, every entry within 8e-8 of the reference).  Self-panel convention: the potential gradient
 returned is the principal value (field point *on* the panel contributes no
 normal component); the jump ``+sigma/2`` on the side the normal points to is
 added by the solver.
@@ -513,8 +519,8 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10, tail=32.0):
     Gauss-Legendre pieces on [0, nu], [nu, k0], [k0, K] (poles at the piece
     ends, never at a node), each piece no longer than ``min(2/d, 4/width)``
     (the integrand is analytic within ~pi/2d of the real axis and oscillates
-    like cos(k X) with |X| <= width); K = k0 + 32/d where the integrand has
-    decayed like exp(-k d) below 1e-14.
+    like cos(k X) with |X| <= width); by default K = k0 + 32/d where the
+    integrand has decayed like exp(-k d) below 1e-14.
 
     Parameters
     ----------
@@ -526,6 +532,9 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10, tail=32.0):
         Largest horizontal distance |y - eta| the factors will be used for, m.
     n_per_piece : int, default 10
         Gauss points per piece.
+    tail : float, default 32
+        The integral stops at ``K = k0 + tail/d`` (``(tail + 8)/d`` without poles); the
+        integrand has decayed there like ``exp(-tail)``.
 
     Returns
     -------
