@@ -36,14 +36,21 @@ Panel integrals
 ---------------
 A constant-strength straight panel from A to B: the Rankine parts
 ``ln r, ln r1, ln r2`` are integrated analytically (:func:`log_panel_integrals`);
-the remaining smooth part by Gauss-Legendre quadrature whose order grows as the
-field point approaches the panel's free-surface image (panels split at the
-closest point when very near).  Self-panel convention: the potential gradient
+so is the deep-water wave part, since ``F = dH/dw`` with ``H = F + ln w + gamma``
+and w is linear along a panel on either side of X = 0
+(:func:`deep_wave_panel_integrals`; H from Taylor tables, 1e-14).  The former
+Gauss-Legendre quadrature of the smooth part, whose order grows as the field
+point approaches the panel's free-surface image
+(:func:`deep_regular_panel_integrals`), is kept as the reference path
+(``REFERENCE_QUADRATURE``).  The finite-depth correction D is a k-quadrature of
+separable factors (above); the solver's matrices use a shorter one
+(``_FD_QUADRATURE``, every entry within 8e-8 of the reference).  Self-panel convention: the potential gradient
 returned is the principal value (field point *on* the panel contributes no
 normal component); the jump ``+sigma/2`` on the side the normal points to is
 added by the solver.
 """
 
+import functools
 import logging
 import math
 
@@ -63,6 +70,7 @@ __all__ = [
     "log_panel_integrals",
     "rankine_matrices",
     "deep_regular_panel_integrals",
+    "deep_wave_panel_integrals",
     "finite_depth_nodes",
     "finite_depth_correction_factors",
     "panel_influence",
@@ -71,6 +79,20 @@ __all__ = [
 EULER_GAMMA = 0.57721566490153286061
 _INV_PI = 1.0 / math.pi
 _INV_2PI = 0.5 / math.pi
+
+#: True: :func:`panel_influence` integrates the deep-water wave part by adaptive Gauss quadrature
+#: (:func:`deep_regular_panel_integrals`, tol 1e-9) and the finite-depth correction with the full
+#: k-quadrature (1e-14), the slower reference path the closed forms and the reduced quadrature are
+#: tested against; False (default): closed-form panel integrals (:func:`deep_wave_panel_integrals`).
+REFERENCE_QUADRATURE = False
+#: (Gauss points per piece, k d at which the k-integral of the finite-depth correction stops beyond k0)
+#: of the solver's influence matrices (:func:`panel_influence` with ``normals``).  Against the reference
+#: (10, 32), on a 2 x 1 m rectangle with a 16-panel lid, d = 1.1 and 2 m, nu = 0.01-40 1/m: (8, 20)
+#: changes every entry by <= 8e-8 of itself and <= 3e-8 of the largest entry, with 1.3-1.9 times fewer
+#: nodes; (6, 20) would reach 4e-5 of an entry (too few points per oscillation of cos kX over a piece).
+#: Field evaluations (no ``normals``) keep the reference quadrature.  tests/test_sections_speed.py.
+_FD_QUADRATURE = (8, 20.0)
+_FD_QUADRATURE_REFERENCE = (10, 32.0)
 
 # --------------------------------------------------------------------------- complex E1
 
@@ -478,14 +500,27 @@ def green_finite_depth_series(y, z, eta, zeta, nu, water_depth, n_terms=None):
 # --------------------------------------------------------------------------- finite depth: wavenumber integral
 
 
-def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
+@functools.lru_cache(maxsize=32)
+def _gauss_legendre(n):
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.flags.writeable = False
+    w.flags.writeable = False
+    return x, w
+
+
+def gauss_legendre(n):
+    """Gauss-Legendre nodes and weights on [-1, 1] (``numpy.polynomial.legendre.leggauss``, cached, read-only)."""
+    return _gauss_legendre(int(n))
+
+
+def finite_depth_nodes(nu, water_depth, width, n_per_piece=10, tail=32.0):
     """Quadrature in k for the finite-depth correction D (see module docstring).
 
     Gauss-Legendre pieces on [0, nu], [nu, k0], [k0, K] (poles at the piece
     ends, never at a node), each piece no longer than ``min(2/d, 4/width)``
     (the integrand is analytic within ~pi/2d of the real axis and oscillates
-    like cos(k X) with |X| <= width); K = k0 + 32/d where the integrand has
-    decayed like exp(-k d) below 1e-14.
+    like cos(k X) with |X| <= width); by default K = k0 + 32/d where the
+    integrand has decayed like exp(-k d) below 1e-14.
 
     Parameters
     ----------
@@ -497,6 +532,9 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
         Largest horizontal distance |y - eta| the factors will be used for, m.
     n_per_piece : int, default 10
         Gauss points per piece.
+    tail : float, default 32
+        The integral stops at ``K = k0 + tail/d`` (``(tail + 8)/d`` without poles); the
+        integrand has decayed there like ``exp(-tail)``.
 
     Returns
     -------
@@ -511,7 +549,7 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
     width = max(float(width), 1e-12 * d)
     k0 = float(wavenumber(np.sqrt(nu), d, g=1.0))
     lmax = min(2.0 / d, 4.0 / width)
-    xg, wg = np.polynomial.legendre.leggauss(n_per_piece)
+    xg, wg = gauss_legendre(n_per_piece)
     poles = k0 * d < 40.0
     # All nodes are kept as offsets delta = k - k0 from the pole k0, so that the
     # kernel denominators near the two (possibly nearly coincident) poles are
@@ -519,7 +557,7 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
     # by the dispersion relation.
     f0 = (k0 + nu) * np.exp(-2 * k0 * d)
     if poles:
-        kmax = k0 + 32.0 / d
+        kmax = k0 + tail / d
         segments = [(-k0, -f0), (-f0, 0.0)] if f0 > 1e-12 * k0 else [(-k0, 0.0)]
         lo = 0.0
         while lo < kmax - k0:
@@ -528,20 +566,21 @@ def finite_depth_nodes(nu, water_depth, width, n_per_piece=10):
             segments.append((lo, hi))
             lo = hi
     else:
-        kmax = 40.0 / d
+        kmax = (tail + 8.0) / d
         segments = [(-k0, kmax - k0)]
-    ds, ws = [], []
+    starts, ends = [], []
     for lo, hi in segments:
         m = max(1, int(np.ceil((hi - lo) / lmax)))
         e = np.linspace(lo, hi, m + 1)
         e[0], e[-1] = lo, hi
-        for p0, p1 in zip(e[:-1], e[1:]):
-            half = 0.5 * (p1 - p0)
-            # offsets measured from the nearer end, for relative accuracy next to a pole
-            ds.append(np.where(xg < 0, p0 + half * (1 + xg), p1 - half * (1 - xg)))
-            ws.append(half * wg)
-    delta = np.concatenate(ds)
-    w = np.concatenate(ws)
+        starts.append(e[:-1])
+        ends.append(e[1:])
+    p0 = np.concatenate(starts)[:, None]
+    p1 = np.concatenate(ends)[:, None]
+    half = 0.5 * (p1 - p0)
+    # offsets measured from the nearer end, for relative accuracy next to a pole
+    delta = np.where(xg[None, :] < 0, p0 + half * (1 + xg[None, :]), p1 - half * (1 - xg[None, :])).ravel()
+    w = (half * wg[None, :]).ravel()
     k = k0 + delta
     e2d = np.exp(-2 * delta * d)
     # Delta(k) = (k - nu) - (k + nu) e^{-2kd} = delta + f0 - (k + nu) e^{-2kd}
@@ -647,6 +686,123 @@ def _source_factors(nodes, a, b):
     Qc = 0.5 * (integral(kc, 1.0, 0.0) + integral(kc, -1.0, 2 * d))
     Qe = integral(ke, 1.0, 0.0)
     return np.concatenate([Qc, Qe], axis=0), ell
+
+
+@nb.njit(cache=True)
+def _expm1_over_x_scalar(x):
+    """(e^x - 1)/x for complex x, Taylor series below |x| = 0.05 (error < 1e-16)."""
+    if abs(x) < 0.05:
+        acc = 1.0 + 0.0j
+        term = 1.0 + 0.0j
+        for m in range(2, 10):
+            term = term * x / m
+            acc += term
+        return acc
+    return (np.exp(x) - 1.0) / x
+
+
+@nb.njit(cache=True)
+def _fd_field_column(A, i, n, M, col, c, s, C, Sh, k, nyi, nzi):
+    A[i, col] = c * C
+    A[i, M + col] = s * C
+    # d/dn of e^{iky} C(z): k e^{iky} (i n_y C + n_z Sh)
+    gr = k * nzi * Sh
+    gi = k * nyi * C
+    A[n + i, col] = c * gr - s * gi
+    A[n + i, M + col] = s * gr + c * gi
+
+
+@nb.njit(cache=True)
+def _fd_panel_integral(gA, gB, c, ell):
+    """``int_0^ell g(s) ds`` for ``g = gA e^{c s}``, ``gB = g(ell)``: ``(gB - gA)/c``, or its Taylor form for small c ell."""
+    x = c * ell
+    if abs(x) < 0.05:
+        return gA * ell * _expm1_over_x_scalar(x)
+    return (gB - gA) / c
+
+
+@nb.njit(cache=True)
+def _finite_depth_real_factors(py, pz, ny, nz, ay, az, by, bz, kc, ke, poles, cr, d, A, B, Qpole):
+    """Real factor matrices of the finite-depth correction, ``D = -(1/pi) A @ B`` (:func:`panel_influence`).
+
+    Columns m < nc: the 'cosh' family at kc[m], then the 'exp' family at ke (both families share
+    the quadrature nodes; with ``poles`` the last column of each is k0 and nu respectively).  Rows
+    of A: field points 0..n-1 (potential factor P) then n..2n-1 (normal-derivative factor);
+    ``A = [Re P, Im P]``, ``B = [cr Re Q; -cr Im Q]`` so that ``A @ B = Re(P diag(cr) Q)``.
+    The source factors Q are exact integrals of exponentials along each panel; end values are
+    shared by consecutive panels with a common vertex.  Qpole gets the pole columns' Q.
+    """
+    n = py.size
+    npan = ay.size
+    nc = kc.size
+    ne = ke.size
+    M = nc + ne
+    nk = nc - 1 if poles else nc
+    # the wavenumbers in use: the nodes, then (poles) k0 and nu
+    nw = nk + 2 if poles else nk
+    kw = np.empty(nw)
+    kw[:nk] = kc[:nk]
+    if poles:
+        kw[nk] = kc[nc - 1]
+        kw[nk + 1] = ke[ne - 1]
+    e2kd = np.exp(-2.0 * d * kw)
+    for i in range(n):
+        y = py[i]
+        z = pz[i]
+        nyi = ny[i]
+        nzi = nz[i]
+        for m in range(nw):
+            k = kw[m]
+            ez = math.exp(k * z)
+            c = math.cos(k * y)
+            s = math.sin(k * y)
+            if m < nk or m == nk:
+                em = e2kd[m] / ez  # e^{-k (z + 2d)}
+                col = m if m < nk else nc - 1
+                _fd_field_column(A, i, n, M, col, c, s, 0.5 * (ez + em), 0.5 * (ez - em), k, nyi, nzi)
+            if m < nk or m == nk + 1:
+                col = nc + m if m < nk else M - 1
+                _fd_field_column(A, i, n, M, col, c, s, ez, ez, k, nyi, nzi)
+    g1 = np.empty(nw, np.complex128)  # e^{k zeta - i k eta} at the previous panel's end
+    g2 = np.empty(nw, np.complex128)  # e^{-k (zeta + 2d) - i k eta}
+    for j in range(npan):
+        ty = by[j] - ay[j]
+        tz = bz[j] - az[j]
+        ell = math.sqrt(ty * ty + tz * tz)
+        ty /= ell
+        tz /= ell
+        shared = j > 0 and ay[j] == by[j - 1] and az[j] == bz[j - 1]
+        for m in range(nw):
+            k = kw[m]
+            if shared:
+                gA1 = g1[m]
+                gA2 = g2[m]
+            else:
+                ph = complex(math.cos(k * ay[j]), -math.sin(k * ay[j]))
+                e1 = math.exp(k * az[j])
+                gA1 = ph * e1
+                gA2 = ph * (e2kd[m] / e1)
+            ph = complex(math.cos(k * by[j]), -math.sin(k * by[j]))
+            e1 = math.exp(k * bz[j])
+            gB1 = ph * e1
+            gB2 = ph * (e2kd[m] / e1)
+            g1[m] = gB1
+            g2[m] = gB2
+            q1 = _fd_panel_integral(gA1, gB1, complex(k * tz, -k * ty), ell)
+            if m < nk or m == nk:
+                q2 = _fd_panel_integral(gA2, gB2, complex(-k * tz, -k * ty), ell)
+                qc = 0.5 * (q1 + q2)  # e^{-kd} cosh k(zeta + d) = (e^{k zeta} + e^{-k(zeta + 2d)}) / 2
+                col = m if m < nk else nc - 1
+                B[col, j] = cr[col] * qc.real
+                B[M + col, j] = -cr[col] * qc.imag
+                if m == nk:
+                    Qpole[0, j] = qc
+            if m < nk or m == nk + 1:
+                col = nc + m if m < nk else M - 1
+                B[col, j] = cr[col] * q1.real
+                B[M + col, j] = -cr[col] * q1.imag
+                if m == nk + 1:
+                    Qpole[1, j] = q1
 
 
 def _column_coefficients(nodes):
@@ -952,6 +1108,236 @@ def deep_regular_panel_integrals(points, a, b, nu, tol=1e-9):
     return S, Sy, nu * S
 
 
+
+@nb.njit(cache=True)
+def _taylor_table_H(x0, h, n, nterms):
+    """Taylor tables of H(w) = F(w) + ln w + gamma about the cell centres (same cells as :func:`_taylor_table`)."""
+    tab = np.empty((n, n, nterms), np.complex128)
+    for ix in range(n):
+        for iy in range(n):
+            w0 = complex(x0 + (ix + 0.5) * h, (iy + 0.5) * h)
+            F, H = _wave_FH(w0)
+            tab[ix, iy, 0] = H
+            c = F
+            p = 1.0 + 0.0j
+            for m in range(1, nterms):
+                tab[ix, iy, m] = c / m  # h_m = c_{m-1}/m since H' = F
+                p = p * (-1.0 / w0)
+                c = c / m + p / m
+    return tab
+
+
+# Cells of half the size of F's (0.25 on [-24, 0] x [0, 24], 0.0625 on [-2, 0] x [0, 2]): within a cell
+# |w - w0| <= 0.097 |w0|, so 14 terms reach ~1e-14 (measured 1.3e-14 relative against exp1, tests/test_sections_speed.py).
+_H_TAY_N = 14
+_TABH_COARSE = _taylor_table_H(-24.0, 0.25, 96, _H_TAY_N)
+_TABH_FINE = _taylor_table_H(-2.0, 0.0625, 32, _H_TAY_N)
+
+
+def _small_w_coefficients(n=15):
+    """Taylor coefficients of the entire P, Q in ``H(w) = P(w) + Q(w) ln w`` (|w| < 0.5).
+
+    From A&S 5.1.11, ``H = e^w (i pi - s(w)) - (e^w - 1)(ln w + gamma)`` with
+    ``s = sum_{n>=1} (-w)^n / (n n!)``: ``Q = 1 - e^w`` and
+    ``P = e^w (i pi - s) - gamma (e^w - 1)``.  15 terms: remainder
+    ``0.5^15/15! < 3e-17`` at |w| = 0.5.
+    """
+    fact = np.array([math.factorial(m) for m in range(n)], float)
+    P = np.zeros(n, complex)
+    Q = np.zeros(n, complex)
+    for m in range(n):
+        P[m] = 1j * math.pi / fact[m] - sum((-1.0) ** k / (k * fact[k] * fact[m - k]) for k in range(1, m + 1))
+        if m >= 1:
+            P[m] -= EULER_GAMMA / fact[m]
+            Q[m] = -1.0 / fact[m]
+    return P, Q
+
+
+_SMALL_P, _SMALL_Q = _small_w_coefficients()
+
+
+@nb.njit(cache=True)
+def _wave_H_small(w, cp, cq):
+    """H(w) for |w| < 0.5 as ``P(w) + Q(w) ln w`` (see :func:`_small_w_coefficients`); ``H(0) = i pi``."""
+    n = cp.size
+    ap = cp[n - 1]
+    aq = cq[n - 1]
+    for m in range(n - 2, -1, -1):
+        ap = ap * w + cp[m]
+        aq = aq * w + cq[m]
+    if w == 0:
+        return ap
+    return ap + aq * np.log(w)
+
+
+@nb.njit(cache=True)
+def _wave_H_fast(w, tc, tf):
+    """``H(w) = F(w) + ln w + gamma`` for Re w <= 0, Im w >= 0 (continuous at 0, ``H(0) = i pi``) from Taylor tables."""
+    x = w.real
+    y = w.imag
+    if x * x + y * y < 0.25:
+        return _wave_H_small(w, _SMALL_P, _SMALL_Q)
+    if x >= -2.0 and y <= 2.0:
+        ix = min(int((x + 2.0) * 16.0), 31)
+        iy = min(int(y * 16.0), 31)
+        hh = complex(x - (-2.0 + (ix + 0.5) * 0.0625), y - (iy + 0.5) * 0.0625)
+        tab = tf
+    elif x >= -24.0 and y <= 24.0:
+        ix = min(int((x + 24.0) * 4.0), 95)
+        iy = min(int(y * 4.0), 95)
+        hh = complex(x - (-24.0 + (ix + 0.5) * 0.25), y - (iy + 0.5) * 0.25)
+        tab = tc
+    else:
+        return _wave_FH(w)[1]
+    acc = tab[ix, iy, _H_TAY_N - 1]
+    for m in range(_H_TAY_N - 2, -1, -1):
+        acc = acc * hh + tab[ix, iy, m]
+    return acc
+
+
+@nb.njit(cache=True)
+def _deep_wave_kernel(py, pz, ay, az, by, bz, nu, tabc, tabf, S, Sy):
+    """Closed-form panel integrals of the deep-water wave part (see :func:`deep_wave_panel_integrals`).
+
+    Along a straight panel, on a piece where sgn(X) = s is constant, ``w = nu (Y + i s X)``
+    is linear in the arc length q with ``dw/dq = nu (t_z - i s t_y)`` and ``dH/dw = F``, so
+    ``int F dq = [H(w)] / (dw/dq)``; ``e^{nu (Y + i X)}`` is a product of a field and a
+    source factor, so its integral is too.  A panel crossing the vertical through the field
+    point (X = 0) is split there.  End values are shared by consecutive panels with a
+    common vertex.
+    """
+    nr = py.size
+    npan = ay.size
+    icp = np.empty(npan, np.complex128)  # 1 / (dw/dq) for s = +1
+    icm = np.empty(npan, np.complex128)  # for s = -1
+    tyv = np.empty(npan)
+    tzv = np.empty(npan)
+    dg = np.empty(npan, np.complex128)  # int_panel e^{nu zeta - i nu eta} dq
+    for j in range(npan):
+        ty = by[j] - ay[j]
+        tz = bz[j] - az[j]
+        ell = math.sqrt(ty * ty + tz * tz)
+        ty /= ell
+        tz /= ell
+        tyv[j] = ty
+        tzv[j] = tz
+        icp[j] = 1.0 / complex(nu * tz, -nu * ty)
+        icm[j] = 1.0 / complex(nu * tz, nu * ty)
+        gA = np.exp(complex(nu * az[j], -nu * ay[j]))
+        gB = np.exp(complex(nu * bz[j], -nu * by[j]))
+        dg[j] = (gB - gA) * icp[j]
+    for i in range(nr):
+        x0 = py[i]
+        z0 = pz[i]
+        f = np.exp(complex(nu * z0, nu * x0))
+        HB = 0.0j
+        for j in range(npan):
+            XA = x0 - ay[j]
+            YA = z0 + az[j]
+            if j > 0 and ay[j] == by[j - 1] and az[j] == bz[j - 1]:
+                HA = HB
+            else:
+                HA = _wave_H_fast(complex(nu * YA, nu * abs(XA)), tabc, tabf)
+            XB = x0 - by[j]
+            HB = _wave_H_fast(complex(nu * (z0 + bz[j]), nu * abs(XB)), tabc, tabf)
+            Ie = f * dg[j]
+            if XA * XB < 0.0:
+                q = XA / tyv[j]  # X(q) = XA - q t_y = 0
+                Hs = _wave_H_fast(complex(nu * (YA + q * tzv[j]), 0.0), tabc, tabf)
+                if XA > 0.0:
+                    IA = (Hs - HA) * icp[j]
+                    IB = (HB - Hs) * icm[j]
+                    IFs = IA - IB
+                else:
+                    IA = (Hs - HA) * icm[j]
+                    IB = (HB - Hs) * icp[j]
+                    IFs = IB - IA
+                IF = IA + IB
+            elif XA + XB >= 0.0:
+                IF = (HB - HA) * icp[j]
+                IFs = IF
+            else:
+                IF = (HB - HA) * icm[j]
+                IFs = -IF
+            S[i, j] = complex(-_INV_PI * IF.real, -Ie.real)
+            Sy[i, j] = complex(_INV_PI * nu * IFs.imag, nu * Ie.imag)
+
+
+def deep_wave_panel_integrals(points, a, b, nu):
+    """Panel integrals of the wave part of the deep-water Green function, in closed form.
+
+    With ``w = nu (Y + i|X|)`` and the free-surface image taken with the Rankine part,
+    ``G = (1/2pi) ln(r/r1) + g``, ``g = -(1/pi) Re F(w) - i e^{nu Y} cos(nu X)``
+    (Wehausen & Laitone 1960, eq. 13.17).  Since ``F = dH/dw`` with
+    ``H = F + ln w + gamma`` (``F' = F - 1/w``), the integral of F along a straight
+    panel is a difference of H at its ends (split where X changes sign); no quadrature.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2)
+        Field points (y, z), m, z <= 0.
+    a, b : array_like, shape (p, 2)
+        Panel end points, m, in the fluid.
+    nu : float
+        omega^2/g, 1/m.
+
+    Returns
+    -------
+    W, W_y, W_z : numpy.ndarray of complex, shape (n, p)
+        ``int_panel g dl`` (m) and its gradient with respect to the field point
+        (``W_z = nu W``); so that ``int G dl = (1/2pi)(L - L1) + W``,
+        ``d/dy int G dl = (1/2pi)(L_y + L1_y) + W_y`` and
+        ``d/dz int G dl = (1/2pi)(L_z + L1_z) + W_z``, with L, L1 the log integrals
+        of the source and of its image (:func:`rankine_matrices`).  Relative error
+        ~1e-13 (that of the Taylor tables of F), growing like 1/(nu l) for panels
+        much shorter than a wavelength (the end values nearly cancel).
+    """
+    nu = _check_nu(nu)
+    p = np.asarray(points, float).reshape(-1, 2)
+    a = np.asarray(a, float).reshape(-1, 2)
+    b = np.asarray(b, float).reshape(-1, 2)
+    W = np.empty((p.shape[0], a.shape[0]), complex)
+    Wy = np.empty_like(W)
+    _deep_wave_kernel(
+        np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
+        np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
+        np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+        nu, _TABH_COARSE, _TABH_FINE, W, Wy,
+    )
+    return W, Wy, nu * W
+
+
+def _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn_out):
+    """Finite-depth correction D of the potential (returned) and of the normal derivative (``dn_out[0]``).
+
+    Same sum as in :func:`panel_influence`'s general path, with the factor matrices built in
+    one numba pass (:func:`_finite_depth_real_factors`) and one real matrix product.
+    """
+    k = nodes["k"]
+    poles = nodes["poles"]
+    kc = np.concatenate([k, [nodes["k0"]]]) if poles else k
+    ke = np.concatenate([k, [nodes["nu"]]]) if poles else k
+    n = p.shape[0]
+    M = kc.size + ke.size
+    A = np.empty((2 * n, 2 * M))
+    B = np.empty((2 * M, a.shape[0]))
+    Qpole = np.zeros((2, a.shape[0]), complex)
+    _finite_depth_real_factors(np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
+                               np.ascontiguousarray(normals[:, 0]), np.ascontiguousarray(normals[:, 1]),
+                               np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
+                               np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+                               kc, ke, bool(poles), np.ascontiguousarray(cr), float(nodes["d"]), A, B, Qpole)
+    D = (-_INV_PI) * (A @ B)
+    D = D.astype(complex)
+    if poles:
+        for m, c in ((kc.size - 1, ci[kc.size - 1]), (M - 1, ci[-1])):
+            q = Qpole[0] if m == kc.size - 1 else Qpole[1]
+            D.imag -= c * (np.outer(A[:, m], q.real) - np.outer(A[:, M + m], q.imag))
+    ell = np.hypot(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1])
+    dn_out[0] = D[n:]
+    return D[:n] - _INV_PI * nodes["c0"] * ell[None, :]
+
+
 def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=None, tol=1e-9):
     """Potential and gradient at field points of unit-strength constant source panels.
 
@@ -989,11 +1375,27 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
     if rankine is None:
         rankine = rankine_matrices(p, a, b, d)
     ell = np.hypot(*(b - a).T)
-    R, Ry, Rz = deep_regular_panel_integrals(p, a, b, nu, tol)
-    cst = _INV_PI * (np.log(nu) + EULER_GAMMA)
-    S = _INV_2PI * (rankine[0] + rankine[3]) + cst * ell[None, :] + R
-    Sy = _INV_2PI * (rankine[1] + rankine[4]) + Ry
-    Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * _INV_PI * rankine[3] + nu * cst * ell[None, :] + Rz
+    if REFERENCE_QUADRATURE:
+        R, Ry, Rz = deep_regular_panel_integrals(p, a, b, nu, tol)
+        cst = _INV_PI * (np.log(nu) + EULER_GAMMA)
+        S = _INV_2PI * (rankine[0] + rankine[3]) + cst * ell[None, :] + R
+        Sy = _INV_2PI * (rankine[1] + rankine[4]) + Ry
+        Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * _INV_PI * rankine[3] + nu * cst * ell[None, :] + Rz
+    elif normals is not None:
+        # the solver's call: S and the normal derivative, assembled in one pass
+        W, Wy, _ = deep_wave_panel_integrals(p, a, b, nu)
+        n = np.asarray(normals, float).reshape(-1, 2)
+        S = np.empty_like(W)
+        Sn = np.empty_like(W)
+        _combine_normal(rankine, W, Wy, nu, np.ascontiguousarray(n[:, 0]), np.ascontiguousarray(n[:, 1]), ell, d, S, Sn)
+        if np.isfinite(d):
+            _add_finite_depth(S, [Sn], nu, d, p, a, b, n)
+        return S, Sn
+    else:
+        W, Wy, _ = deep_wave_panel_integrals(p, a, b, nu)
+        S = _INV_2PI * (rankine[0] - rankine[3]) + W
+        Sy = _INV_2PI * (rankine[1] + rankine[4]) + Wy
+        Sz = _INV_2PI * (rankine[2] + rankine[5]) + nu * W
     if np.isfinite(d):
         S += _INV_2PI * (rankine[6] - np.log(d) * ell[None, :])
         Sy += _INV_2PI * rankine[7]
@@ -1004,22 +1406,55 @@ def panel_influence(points, a, b, nu, water_depth=np.inf, rankine=None, normals=
     else:
         grads = [Sy, Sz]
     if np.isfinite(d):
-        allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
-        nodes = finite_depth_nodes(nu, d, np.ptp(allx))
-        cr, ci = _column_coefficients(nodes)
-        factors = finite_depth_correction_factors(nodes, p[:, 0], p[:, 1], normals)
-        rows = (factors[0],) + (factors[3:] if normals is not None else factors[1:3])
-        Q, ell2 = _source_factors(nodes, a, b)
-        n = p.shape[0]
-        P = np.vstack(rows)
-        # Re[P diag(c) Q] as one real matrix product (half the work of a complex one)
-        Qc = cr[:, None] * Q
-        D = (-_INV_PI) * (np.hstack([P.real, P.imag]) @ np.vstack([Qc.real, -Qc.imag]))
-        D = D.astype(complex)
-        if nodes["poles"]:
-            idx = np.nonzero(ci)[0]
-            D -= 1j * ((P[:, idx] * ci[idx][None, :]) @ Q[idx, :]).real
-        S += D[:n] - _INV_PI * nodes["c0"] * ell2[None, :]
-        for m, g_ in enumerate(grads):
-            g_ += D[(m + 1) * n:(m + 2) * n]
+        _add_finite_depth(S, grads, nu, d, p, a, b, normals)
     return (S, *grads)
+
+
+@nb.njit(cache=True)
+def _combine_normal(R, W, Wy, nu, ny, nz, ell, d, S, Sn):
+    """``S = (1/2pi)(L - L1) + W`` and its normal derivative (+ the sea-bed image for finite d), in one pass."""
+    n, p = W.shape
+    fin = d < np.inf
+    ld = math.log(d) if fin else 0.0
+    for i in range(n):
+        for j in range(p):
+            w = W[i, j]
+            s = _INV_2PI * (R[0, i, j] - R[3, i, j]) + w
+            gy = _INV_2PI * (R[1, i, j] + R[4, i, j]) + Wy[i, j]
+            gz = _INV_2PI * (R[2, i, j] + R[5, i, j]) + nu * w
+            if fin:
+                s += _INV_2PI * (R[6, i, j] - ld * ell[j])
+                gy += _INV_2PI * R[7, i, j]
+                gz += _INV_2PI * R[8, i, j]
+            S[i, j] = s
+            Sn[i, j] = ny[i] * gy + nz[i] * gz
+
+
+def _add_finite_depth(S, grads, nu, d, p, a, b, normals):
+    """Add the finite-depth correction D (module docstring) to S and to the gradients (or the normal derivative), in place."""
+    allx = np.concatenate([p[:, 0], a[:, 0], b[:, 0]])
+    fast = normals is not None and not REFERENCE_QUADRATURE  # the solver's matrices
+    n_per_piece, tail = _FD_QUADRATURE if fast else _FD_QUADRATURE_REFERENCE
+    nodes = finite_depth_nodes(nu, d, np.ptp(allx), n_per_piece, tail)
+    cr, ci = _column_coefficients(nodes)
+    if fast:
+        dn = [None]
+        S += _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn)
+        grads[0] += dn[0]
+        return
+    factors = finite_depth_correction_factors(nodes, p[:, 0], p[:, 1], normals)
+    rows = (factors[0],) + (factors[3:] if normals is not None else factors[1:3])
+    Q, ell2 = _source_factors(nodes, a, b)
+    n = p.shape[0]
+    P = np.vstack(rows)
+    # Re[P diag(c) Q] as one real matrix product (half the work of a complex one)
+    Qc = cr[:, None] * Q
+    D = (-_INV_PI) * (np.hstack([P.real, P.imag]) @ np.vstack([Qc.real, -Qc.imag]))
+    D = D.astype(complex)
+    if nodes["poles"]:
+        idx = np.nonzero(ci)[0]
+        D -= 1j * ((P[:, idx] * ci[idx][None, :]) @ Q[idx, :]).real
+    S += D[:n] - _INV_PI * nodes["c0"] * ell2[None, :]
+    for m, g_ in enumerate(grads):
+        g_ += D[(m + 1) * n:(m + 2) * n]
+
