@@ -136,9 +136,9 @@ def test_end_results_match_the_reference_kernels(depth, monkeypatch):
     ps = _panel_section(depth, lid=16, shape="triangle")
     w1 = rectangle_eigenfrequencies(2.0, 1.0, 1)[0][0]
     omegas = np.array([0.3, 1.5, 3.0, 0.99 * w1, 1.3 * w1])
-    fast = [bem._radiation_and_diffraction(ps, w) for w in omegas]
+    fast = [bem.radiation_and_diffraction_unchecked(ps, w) for w in omegas]
     monkeypatch.setattr(green, "REFERENCE_QUADRATURE", True)
-    ref = [bem._radiation_and_diffraction(ps, w) for w in omegas]
+    ref = [bem.radiation_and_diffraction_unchecked(ps, w) for w in omegas]
     for k in KEYS:
         a = np.array([r[k] for r in fast])
         b = np.array([r[k] for r in ref])
@@ -152,7 +152,7 @@ def _coefficient_curves(section, depth, omegas, lid_panels=None):
     ps = bem.PanelSection(contours, depth, irregular_frequency_removal=True, lid_panels=lid_panels)
     rows = []
     for w in omegas:
-        r = bem._radiation_and_diffraction(ps, w)
+        r = bem.radiation_and_diffraction_unchecked(ps, w)
         rows.append(np.concatenate([r["added_mass"].ravel(), r["radiation_damping"].ravel(), np.abs(r["excitation_force"])]))
     return np.array(rows), ps.n_panels - ps.n_body
 
