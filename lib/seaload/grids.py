@@ -581,19 +581,23 @@ def resolve_groups(solve, omega, groups, *, dim="omega", **kwargs):
     return merged.sortby(dim)
 
 
-def _summary_line(r, prefix=""):
+def _summary_line(r, prefix="", brief=False):
     status = "all converged" if r["converged"] else ", ".join(
-        ([f"{r['n_unresolved']} NOT converged (stopped by {r['stopped_by']})"] if r["n_unresolved"] else []) +
+        ([f"{r['n_unresolved']} NOT converged" + ("" if brief else f" (stopped by {r['stopped_by']})")]
+         if r["n_unresolved"] else []) +
         ([f"{r['n_unbounded']} unbounded (undamped resonances)"] if r.get("n_unbounded") else []))
+    if brief:
+        return f"{prefix}{r['initial_points']} -> {r['final_points']} {r['dim']} values, {r['n_peaks']} peaks, {status}"
     return (f"{prefix}{r['initial_points']} -> {r['final_points']} {r['dim']} values in {r['rounds']} rounds "
             f"({r['solves']} solves); {r['n_peaks']} peaks, worst neighbour ratio {r['worst_neighbour_ratio']:.2f}, "
             f"largest height change {r['max_change']:.2%}; {status}")
 
 
-def refinement_summary(ds):
+def refinement_summary(ds, *, brief=False):
     """The refinement :func:`resolve_peaks` (one line) or :func:`resolve_groups` (a line per group) recorded in
-    ``ds.attrs``, for a notebook's output."""
+    ``ds.attrs``, for a notebook's output; ``brief``: points, peaks and status only (no rounding-sensitive
+    ratios or changes, for checked outputs)."""
     r = json.loads(ds.attrs["grid_refinement"])
     if "groups" in r:
-        return "grid refinement:\n" + "\n".join(_summary_line(g, f"  {name}: ") for name, g in r["groups"].items())
-    return _summary_line(r, "grid refinement: ")
+        return "grid refinement:\n" + "\n".join(_summary_line(g, f"  {name}: ", brief) for name, g in r["groups"].items())
+    return _summary_line(r, "grid refinement: ", brief)

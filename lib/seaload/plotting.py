@@ -73,6 +73,27 @@ def plot_finite(ax, x, y, *args, **kwargs):
     return ax.plot(x[ok], y[ok], *args, **kwargs)
 
 
+def robust_top(x, y, *, log_x=False, n=2000, fraction=0.995):
+    """Upper axis limit that a curve's narrow spikes do not set: the ``fraction`` quantile of the curve
+    resampled uniformly (in log x if ``log_x``) on ``n`` points by linear interpolation.
+
+    On a peak-resolved grid the samples crowd around resonances, so a quantile of the samples themselves
+    would follow the spikes; on a uniform resample a spike narrower than ``1 - fraction`` of the axis
+    (an undamped resonance, a 2D gap mode) is left out and the rest of the curve sets the scale.
+    Returns NaN for a curve with fewer than two finite samples.
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    if ok.sum() < 2:
+        return np.nan
+    x, y = x[ok], y[ok]
+    order = np.argsort(x)
+    x, y = x[order], y[order]
+    u = np.log(x) if log_x else x
+    grid = np.linspace(u[0], u[-1], n)
+    return float(np.quantile(np.interp(grid, u, y), fraction))
+
+
 def line(ax, da, x, *, method=None, xlabel=None, ylabel=None, **kwargs):
     """Plot DataArray ``da`` against its coordinate ``x`` on ``ax``, labelled from attrs.
 

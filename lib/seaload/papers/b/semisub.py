@@ -8,17 +8,21 @@ structure on a lambda / L grid; :func:`normalised_rao`, :func:`normalised_centre
 :func:`paper_b_panels` and :func:`plot_method_panels` draw Figs. 5-21.
 """
 
+import json
+
 import numpy as np
 import xarray as xr
 
 from ...io import finalize_dataset
 from ...loads import strip as strip_loads
 from ...structures import heading_to_wave_direction, structure as make
-from ...structures.compare import centreline_loads, motions, split_force_eq11
+from ...grids import resolve_groups
+from ...structures.compare import METHODS, centreline_loads, motions, split_force_eq11
 
 __all__ = ["PAPER_B_T2", "PAPER_B_MOTION_FIGURES", "PAPER_B_LOAD_FIGURES", "added_mass_table", "paper_b_t2_table",
            "normalised_rao", "split_force_scale", "normalised_centreline_loads", "paper_b_study", "rao_curves",
-           "load_curves", "sway_force_curves", "paper_b_panels", "paper_b_studies", "plot_method_panels"]
+           "load_curves", "sway_force_curves", "paper_b_panels", "paper_b_studies", "plot_method_panels", "PAPER_B_REFINEMENT",
+           "figure_curves"]
 
 
 # ------------------------------------------------------------------------------------------------
@@ -104,7 +108,7 @@ def normalised_centreline_loads(structure, loads):
 
 
 def paper_b_study(name, lambda_over_l, headings_deg, *, panel_size=None, n_stations=20,
-                  diffraction=strip_loads.DIFFRACTION_SPLITS, side="-"):
+                  diffraction=strip_loads.DIFFRACTION_SPLITS, side="-", methods=METHODS):
     """Motions and centreline loads of one structure of paper B on a lambda / L grid (B Figs. 5-21, B-T2).
 
     Parameters
@@ -123,6 +127,8 @@ def paper_b_study(name, lambda_over_l, headings_deg, *, panel_size=None, n_stati
         Strip diffraction splits of the loads.
     side : "+" or "-", default "-"
         Half of the loads: paper B sums over the starboard half (y < 0 in Capytaine's axes).
+    methods : sequence of {"strip", "morison", "3d"}
+        The methods computed (default all).
 
     Returns
     -------
@@ -138,8 +144,9 @@ def paper_b_study(name, lambda_over_l, headings_deg, *, panel_size=None, n_stati
     omega = np.sqrt(2 * np.pi * s.g / (r * s.reference_length))
     beta = heading_to_wave_direction(np.asarray(headings_deg, float), s.paper)
     kw = dict(water_depth=np.inf, panel_size=panel_size, n_stations=n_stations)
-    mot = motions(s, omega, beta, **kw)
-    ld = centreline_loads(s, omega, beta, diffraction=diffraction, side=side, motions_ds=mot, **kw)
+    mot = motions(s, omega, beta, methods=tuple(methods), **kw)
+    ld = centreline_loads(s, omega, beta, methods=tuple(methods), diffraction=diffraction, side=side, motions_ds=mot,
+                          **kw)
     mot["normalised_rao"] = normalised_rao(mot)
     ld["normalised_load"] = normalised_centreline_loads(s, ld)
     ld = ld.rename({"method": "load_method", "RAO": "load_RAO"}).drop_vars("load_RAO")
@@ -216,14 +223,63 @@ def paper_b_panels(studies, which):
     raise ValueError(f"which must be 'motions' or 'loads', got {which!r}")
 
 
-def paper_b_studies(headings_deg, lambda_over_l, *, panels_per_length, n_stations=20, parameters=None):
+#: Peak refinement of paper B's figure curves (:func:`seaload.grids.resolve_groups`, one lambda / L grid per
+#: method): up to 12 times the initial points and 16 bisection rounds (the strip theory's 2D twin-pontoon gap
+#: resonances are ~1e-4 of lambda / L wide; the inertia-only Morison model's undamped resonances are poles,
+#: reported unbounded after 12 rounds; ``min_spacing`` in lambda / L lets the refinement follow a gap resonance
+#: down to where it is classed resolved or unbounded instead of stopping at grids' default, 1e-6 of the range).
+PAPER_B_REFINEMENT = {"max_points_factor": 12, "max_rounds": 16, "min_spacing": 1e-10}
+
+
+def figure_curves(name):
+    """``curves(ds)`` for :func:`seaload.grids.resolve_peaks`: the curves of structure ``name`` that paper B's
+    figures draw (:data:`PAPER_B_MOTION_FIGURES`, :data:`PAPER_B_LOAD_FIGURES`), for whichever methods ``ds``
+    holds."""
+    motion = [(h, dof) for _, n, h, dof, _ in PAPER_B_MOTION_FIGURES if n == name]
+    loads = [(h, load) for _, n, h, load, _, _ in PAPER_B_LOAD_FIGURES if n == name and load != "F2 exciting"]
+    sway = [h for _, n, h, load, _, _ in PAPER_B_LOAD_FIGURES if n == name and load == "F2 exciting"]
+
+    def curves(ds):
+        out = [ds.normalised_rao.sel(heading=h, radiating_dof=dof).rename(f"normalised_rao_{dof}_{h:g}")
+               for h, dof in motion]
+        out += [ds.normalised_load.sel(heading=h, load=load).rename(f"normalised_load_{load}_{h:g}")
+                for h, load in loads]
+        out += [abs(ds.excitation_force.sel(heading=h, influenced_dof="Sway")).rename(f"sway_force_{h:g}")
+                for h in sway]
+        return out
+
+    return curves
+
+
+def paper_b_studies(headings_deg, lambda_over_l, *, panels_per_length, n_stations=20, parameters=None,
+                    resolve=False):
     """:func:`paper_b_study` of each structure of ``{name: paper headings deg}`` (3D panels L / panels_per_length),
-    and their concatenation along ``structure`` as one project dataset: ``(studies, dataset)``."""
-    studies = {name: paper_b_study(name, lambda_over_l, h, n_stations=n_stations,
-                                   panel_size=make(name).reference_length / panels_per_length)
-               for name, h in headings_deg.items()}
+    and their concatenation along ``structure`` as one project dataset: ``(studies, dataset)``.
+
+    With ``resolve=True`` each structure and method gets its own lambda / L grid, refined from
+    ``lambda_over_l`` until every peak of the curves paper B's figures draw is resolved
+    (:func:`figure_curves`, :func:`seaload.grids.resolve_groups`, :data:`PAPER_B_REFINEMENT`); the dataset
+    then holds NaN where a method was not solved, and ``attrs["grid_refinement"]`` records the refinement
+    of each structure.
+    """
+    r0 = np.asarray(lambda_over_l, float)
+
+    def study(name, h):
+        kw = dict(n_stations=n_stations, panel_size=make(name).reference_length / panels_per_length)
+        if not resolve:
+            return paper_b_study(name, r0, h, **kw)
+        return resolve_groups(lambda r, m: paper_b_study(name, r, h, methods=(m,), **kw), r0, METHODS,
+                              dim="lambda_over_L", curves=figure_curves(name),
+                              max_points=PAPER_B_REFINEMENT["max_points_factor"] * r0.size,
+                              max_rounds=PAPER_B_REFINEMENT["max_rounds"],
+                              min_spacing=PAPER_B_REFINEMENT["min_spacing"])
+
+    studies = {name: study(name, h) for name, h in headings_deg.items()}
     ds = xr.concat(list(studies.values()), dim=xr.DataArray(list(studies), dims="structure", name="structure"),
                    join="outer", combine_attrs="drop_conflicts")
+    if resolve:
+        ds.attrs["grid_refinement"] = json.dumps({n: json.loads(st.attrs["grid_refinement"]) for n, st in studies.items()},
+                                                 sort_keys=True)
     return studies, finalize_dataset(ds, method="3d+strip+morison", parameters=parameters)
 
 
@@ -256,6 +312,12 @@ def plot_method_panels(panels, *, ncols=2, x="lambda_over_L"):
             if style is None:
                 kwargs.update(color="0.5", linestyle="--")
             plotting.line(ax, da, x, method=style, label=text, xlabel="λ / L", ylabel=ylabel, **kwargs)
+        # the scale of the curves without their narrow spikes (strip theory's 2D gap resonances, the integrand
+        # split (b)'s standing-wave peaks, Morison's undamped resonances): narrower than 5 % of the log axis,
+        # they run off the panel; 1.3 x keeps the broad peaks of every curve inside (B-F16's (b) curve)
+        top = max(plotting.robust_top(da[x].values, da.values, log_x=True, fraction=0.95) for da in curves.values())
+        if np.isfinite(top) and top > 0:
+            ax.set_ylim(top=1.3 * top)
         ax.set_xscale("log")
         ax.set_xticks([0.25, 0.5, 1, 2, 4, 8], ["0.25", "0.5", "1", "2", "4", "8"])
         ax.xaxis.set_minor_formatter(NullFormatter())

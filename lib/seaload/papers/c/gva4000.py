@@ -44,6 +44,7 @@ import xarray as xr
 
 from ...bem3d.solve import quiet_loggers
 from ...constants import DEFAULTS, RIGID_BODY_DOFS
+from ...grids import resolve_peaks
 from ...io import combined_provenance, finalize_dataset, stack_cases
 from ...loads import LOADS
 from ...sections.split import HULLS, SPLITS, diffraction_split
@@ -55,7 +56,7 @@ from ...structures.models import structure as build_structure
 
 LOG = logging.getLogger(__name__)
 
-__all__ = ["PAPER_C_NAMES", "omega_for_wavelength_ratio", "paper_c_coefficients", "gva4000_study",
+__all__ = ["PAPER_C_REFINEMENT", "figure_curves", "PAPER_C_NAMES", "omega_for_wavelength_ratio", "paper_c_coefficients", "gva4000_study",
            "short_term_study", "section_split_study", "combine_paper_c", "panel_figure",
            "CURVE_STYLES", "FIGURES", "study_panels", "short_term_panels", "section_panels", "key_numbers",
            "eq11_ratio", "eq11_inertia_coefficient", "long_term_study", "long_term_figure"]
@@ -135,9 +136,32 @@ def paper_c_coefficients(ds, structure):
     return out
 
 
+#: Peak refinement of paper C's figure curves (:func:`seaload.grids.resolve_peaks` on lambda / L, one grid for
+#: the methods of a draught, so that the short-term integrals see every method on the same frequencies): up
+#: to 6 times the initial points.
+PAPER_C_REFINEMENT = {"max_points_factor": 6, "max_rounds": 16, "min_spacing": 1e-10}
+
+
+def figure_curves(draught):
+    """``curves(ds)`` for :func:`seaload.grids.resolve_peaks`: the curves of :data:`FIGURES` of ``draught``."""
+    def curves(ds):
+        out = []
+        for fig, _, var, sel, beta, _ in FIGURES[draught]:
+            i = int(np.argmin(abs(ds.beta.values - beta)))
+            if abs(ds.beta.values[i] - beta) > 1e-9:
+                continue
+            da = ds[var].sel(sel).isel(wave_direction=i)
+            if var == "motion":
+                da = da.sel({"method": [m for m in da.method.values if m in ("strip_exact", "morison", "3d")]})
+            out.append(da.rename(fig.replace("-", "_")))
+        return out
+
+    return curves
+
+
 def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "morison"),
                   diffraction=("exact", "even", "integrand"), wave_height=None, panel_size=None, n_stations=20,
-                  water_depth=np.inf):
+                  water_depth=np.inf, resolve=False):
     """RAOs and centreline loads of GVA 4000 at one draught, paper C's headings, on a lambda/L grid.
 
     Parameters
@@ -151,6 +175,10 @@ def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "mo
     methods, diffraction, wave_height, panel_size, n_stations, water_depth
         As :func:`seaload.structures.compare.centreline_loads` (``wave_height``: the
         regular-wave height of the Morison drag linearisation, m).
+    resolve : bool, default False
+        Refine the lambda / L grid from ``lambda_over_L`` until every peak of the curves of
+        :data:`FIGURES` is resolved (:func:`figure_curves`, :data:`PAPER_C_REFINEMENT`);
+        ``attrs["grid_refinement"]`` records it.
 
     Returns
     -------
@@ -159,6 +187,18 @@ def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "mo
         wave_direction, ...) plus :func:`paper_c_coefficients`, and the coordinate
         ``beta`` (paper heading, deg) on ``wave_direction``.
     """
+    if resolve:
+        kw = dict(methods=methods, diffraction=diffraction, wave_height=wave_height, panel_size=panel_size,
+                  n_stations=n_stations, water_depth=water_depth)
+
+        def solve(r):
+            return gva4000_study(draught, r, headings_deg, **kw).swap_dims({"omega": "wavelength_over_L"})
+
+        r0 = np.sort(np.asarray(lambda_over_L, float))
+        ds = resolve_peaks(solve, r0, dim="wavelength_over_L", curves=figure_curves(draught),
+                           max_points=PAPER_C_REFINEMENT["max_points_factor"] * r0.size,
+                           max_rounds=PAPER_C_REFINEMENT["max_rounds"], min_spacing=PAPER_C_REFINEMENT["min_spacing"])
+        return ds.swap_dims({"wavelength_over_L": "omega"}).sortby("omega")
     s = build_structure(f"gva4000_{draught}")
     omega = omega_for_wavelength_ratio(lambda_over_L, s.reference_length, water_depth, s.g)
     headings = np.asarray(headings_deg, float)
