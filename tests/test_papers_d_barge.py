@@ -165,3 +165,23 @@ def test_methods_are_checked_and_strip_is_a_placeholder():
     except ImportError:  # strip theory not written yet: the placeholder says so
         with pytest.raises(NotImplementedError, match="strip"):
             studies.barge_responses(barge, [0.5], water_depth=121.5, panel_size=10.0, methods=["strip"])
+
+
+def test_design_chart_parts_at_every_heading_skip_the_components_symmetry_removes():
+    """D-F10a-e: real and imaginary parts at 0, 45 and 90 deg; at 90 deg only f2, f3, f4 and at 0 deg only f1,
+    f3, f5 (a doubly symmetric barge: the rest vanish), all six at 45 deg."""
+    import numpy as np
+    import xarray as xr
+
+    from seaload.constants import RIGID_BODY_DOFS
+    from seaload.papers.d import barge
+
+    f = xr.DataArray(np.ones((1, 1, 3, 6), complex), dims=("length_over_half_beam", "ka", "wave_direction", "influenced_dof"),
+                     coords={"length_over_half_beam": [2.0], "ka": [0.5], "wave_direction": np.radians([0.0, 45.0, 90.0]),
+                             "influenced_dof": list(RIGID_BODY_DOFS)})
+    charts = xr.Dataset({"excitation_force": f})
+    for kind, alpha, n in (("parts", 0, 3), ("parts45", 45, 6), ("parts90", 90, 3)):
+        panels = barge.design_chart_panels(charts, 2.0, kind)
+        assert len(panels) == 2 * n and all(f"α = {alpha}°" in title for title, _ in panels)
+    with pytest.raises(ValueError, match="parts45"):
+        barge.design_chart_panels(charts, 2.0, "parts60")

@@ -63,7 +63,7 @@ __all__ = [
     "drift_coefficients",
     "design_chart_case",
     "depth_series",
-    "design_chart_panels",
+    "design_chart_panels", "CHART_FORCES", "CHART_PARTS",
     "peak",
 ]
 
@@ -728,6 +728,11 @@ _DOF_NUMBER = {d: i + 1 for i, d in enumerate(RIGID_BODY_DOFS)}
 CHART_FORCES = ((0.0, "Surge"), (0.0, "Heave"), (0.0, "Pitch"), (45.0, "Sway"), (45.0, "Roll"), (45.0, "Yaw"),
                 (90.0, "Sway"), (90.0, "Heave"), (90.0, "Roll"))
 
+#: The real and imaginary parts paper D draws (D-F10a-e, CASES.md D.4): (heading alpha deg, dofs); the
+#: components that vanish by the barge's symmetry at that heading are left out.
+CHART_PARTS = {0.0: ("Surge", "Heave", "Pitch"), 45.0: ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"),
+               90.0: ("Sway", "Heave", "Roll")}
+
 
 def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
     """Panels of paper D's design charts (Figs. 9-11) for one l/a, for :func:`seaload.plotting.curve_panels`.
@@ -738,11 +743,11 @@ def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
         :func:`design_chart_case` swept over ``length_over_half_beam`` and
         ``depth_over_draft``.
     length_over_half_beam : float
-    kind : {"forces", "parts", "coefficients"}
+    kind : {"forces", "parts", "parts45", "parts90", "coefficients"}
         Amplitudes |f_k| at the headings of :data:`CHART_FORCES`; real and
-        imaginary parts of f1, f3, f5 at alpha = 0 (Fig. 10a; e^{-i omega t}
-        phases, the paper's time convention is not stated); the diagonal added
-        masses and damping coefficients a_kk, b_kk.
+        imaginary parts of the forces of :data:`CHART_PARTS` at alpha = 0, 45 or
+        90 deg (Figs. 10a-e; e^{-i omega t} phases, the paper's time convention
+        is not stated); the diagonal added masses and damping coefficients a_kk, b_kk.
 
     limits : bool, default False
         Attach the long-wave limits of :func:`chart_long_wave_limits` to the |f3| and b33 panels.
@@ -761,15 +766,17 @@ def design_chart_panels(charts, length_over_half_beam, kind, *, limits=False):
     if kind == "forces":
         return [with_limit((f"|f{_DOF_NUMBER[d]}|, α = {a:g}°, {tag}", abs(f.sel(influenced_dof=d).sel(
             wave_direction=np.radians(a), method="nearest"))), d, "f3") for a, d in CHART_FORCES]
-    if kind == "parts":
-        head = f.sel(wave_direction=0.0, method="nearest")
-        return [(f"f{_DOF_NUMBER[d]}{part[0]}, α = 0°, {tag}", getattr(head.sel(influenced_dof=d), part[1]))
-                for d in ("Surge", "Heave", "Pitch") for part in (("R", "real"), ("I", "imag"))]
+    parts = {"parts": 0.0, "parts45": 45.0, "parts90": 90.0}
+    if kind in parts:
+        alpha = parts[kind]
+        at = f.sel(wave_direction=np.radians(alpha), method="nearest")
+        return [(f"f{_DOF_NUMBER[d]}{part[0]}, α = {alpha:g}°, {tag}", getattr(at.sel(influenced_dof=d), part[1]))
+                for d in CHART_PARTS[alpha] for part in (("R", "real"), ("I", "imag"))]
     if kind == "coefficients":
         return [with_limit((f"{letter}{_DOF_NUMBER[d]}{_DOF_NUMBER[d]}, {tag}", ds[var].sel(influenced_dof=d, radiating_dof=d)),
                            d if letter == "b" else None, "b33")
                 for d in RIGID_BODY_DOFS for letter, var in (("a", "added_mass"), ("b", "radiation_damping"))]
-    raise ValueError(f"kind must be 'forces', 'parts' or 'coefficients', got {kind!r}")
+    raise ValueError(f"kind must be 'forces', 'parts', 'parts45', 'parts90' or 'coefficients', got {kind!r}")
 
 
 # --------------------------------------------------------------------------
