@@ -962,6 +962,11 @@ def log_panel_integrals(points, a, b):
     return out[0], out[1], out[2]
 
 
+def _columns(*arrays):
+    """The y and z columns of each (n, 2) array, contiguous, in order: the numba kernels' point arguments."""
+    return [np.ascontiguousarray(x[:, i]) for x in arrays for i in (0, 1)]
+
+
 def rankine_matrices(points, a, b, water_depth=np.inf):
     """Frequency-independent log-panel integrals of the source, its free-surface image and its sea-bed image.
 
@@ -974,11 +979,7 @@ def rankine_matrices(points, a, b, water_depth=np.inf):
     b = np.asarray(b, float)
     d = float(water_depth)
     out = np.zeros((9, p.shape[0], a.shape[0]))
-    _rankine_kernel(
-        np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
-        np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
-        np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]), d, out,
-    )
+    _rankine_kernel(*_columns(p, a, b), d, out)
     return out
 
 
@@ -1100,9 +1101,7 @@ def deep_regular_panel_integrals(points, a, b, nu, tol=1e-9):
     S = np.empty((p.shape[0], a.shape[0]), complex)
     Sy = np.empty_like(S)
     _deep_regular_kernel(
-        np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
-        np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
-        np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+        *_columns(p, a, b),
         nu, _GX, _GW, float(tol), _TAB_COARSE, _TAB_FINE, S, Sy,
     )
     return S, Sy, nu * S
@@ -1299,9 +1298,7 @@ def deep_wave_panel_integrals(points, a, b, nu):
     W = np.empty((p.shape[0], a.shape[0]), complex)
     Wy = np.empty_like(W)
     _deep_wave_kernel(
-        np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
-        np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
-        np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+        *_columns(p, a, b),
         nu, _TABH_COARSE, _TABH_FINE, W, Wy,
     )
     return W, Wy, nu * W
@@ -1322,11 +1319,7 @@ def _finite_depth_matrices(nodes, cr, ci, p, normals, a, b, dn_out):
     A = np.empty((2 * n, 2 * M))
     B = np.empty((2 * M, a.shape[0]))
     Qpole = np.zeros((2, a.shape[0]), complex)
-    _finite_depth_real_factors(np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1]),
-                               np.ascontiguousarray(normals[:, 0]), np.ascontiguousarray(normals[:, 1]),
-                               np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
-                               np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
-                               kc, ke, bool(poles), np.ascontiguousarray(cr), float(nodes["d"]), A, B, Qpole)
+    _finite_depth_real_factors(*_columns(p, normals, a, b), kc, ke, bool(poles), np.ascontiguousarray(cr), float(nodes["d"]), A, B, Qpole)
     D = (-_INV_PI) * (A @ B)
     D = D.astype(complex)
     if poles:
