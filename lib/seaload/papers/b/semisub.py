@@ -312,12 +312,13 @@ def plot_method_panels(panels, *, ncols=2, x="lambda_over_L"):
             if style is None:
                 kwargs.update(color="0.5", linestyle="--")
             plotting.line(ax, da, x, method=style, label=text, xlabel="λ / L", ylabel=ylabel, **kwargs)
-        # the scale of the curves without their narrow spikes (strip theory's 2D gap resonances, the integrand
-        # split (b)'s standing-wave peaks, Morison's undamped resonances): narrower than 5 % of the log axis,
-        # they run off the panel; 1.3 x keeps the broad peaks of every curve inside (B-F16's (b) curve)
-        top = max(plotting.robust_top(da[x].values, da.values, log_x=True, fraction=0.95) for da in curves.values())
+        # the scale of the curves without their narrow spikes: strip theory's 2D gap modes and Morison's undamped
+        # resonances (narrower than 0.5 % of the log axis) and the integrand split (b)'s standing-wave peaks
+        # (paper B's own spikes, narrower than 5 %) run off the panel; the resonances of the motions stay inside
+        top = max(plotting.robust_top(da[x].values, da.values, log_x=True,
+                                      fraction=0.95 if key == "strip_integrand" else 0.995) for key, da in curves.items())
         if np.isfinite(top) and top > 0:
-            ax.set_ylim(top=1.3 * top)
+            ax.set_ylim(top=1.15 * top)
         ax.set_xscale("log")
         ax.set_xticks([0.25, 0.5, 1, 2, 4, 8], ["0.25", "0.5", "1", "2", "4", "8"])
         ax.xaxis.set_minor_formatter(NullFormatter())

@@ -31,6 +31,7 @@ about the waterline origin (0, 0, 0), where paper D takes its moments).
 
 import dataclasses
 import functools
+import json
 import logging
 from dataclasses import dataclass
 
@@ -38,6 +39,7 @@ import numpy as np
 import xarray as xr
 
 from ...constants import DEFAULTS, RIGID_BODY_DOFS
+from ...grids import resolve_peaks
 from ...io import combined_provenance, finalize_dataset
 from ...progress import progress
 from ...motions import MassModel, critical_damping_fraction, hydrostatic_stiffness, inertia_matrix, rao
@@ -576,23 +578,38 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         "rho": rho, "g": g, "roll_damping_fraction": roll_damping_fraction})
 
 
-def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["g"], **kwargs):
+def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["g"], refine=None, **kwargs):
     """Run ``study`` (:func:`barge_responses` or :func:`barge_drift`) for several water depths, stacked on ``water_depth``.
 
     Give either ``omega`` (rad/s, the same at every depth: Figs. 7-8) or
     ``ka`` (the same ka grid at every depth, omega varying: Figs. 12-16, whose
     results are then on a ``ka`` dimension with ``omega`` on (water_depth, ka)).
     ``kwargs`` go to ``study`` (wave_direction, panel_size, methods, ...).
+
+    ``refine``: None, or the keyword arguments of :func:`seaload.grids.resolve_peaks` (``max_points``,
+    ``curves``, ...): each depth's grid is then refined from ``omega`` / ``ka`` around the peaks of its
+    curves, the depths stacked with an outer join (NaN where a depth was not solved), and
+    ``attrs["grid_refinement"]`` records ``{"groups": {depth: record}}``.
     """
     if (ka is None) == (omega is None):
         raise ValueError("give exactly one of ka or omega")
-    parts = []
-    for d in progress(water_depths, f"{getattr(study, '__name__', 'study')} over depth", unit="depths"):
-        w = omega if ka is None else omega_from_ka(ka, barge.half_beam, d, g)
+
+    def one(d, x):
+        w = x if ka is None else omega_from_ka(x, barge.half_beam, d, g)
         ds = study(barge, w, water_depth=float(d), g=g, **kwargs).drop_vars("water_depth")
         if ka is not None:
-            ds = ds.assign_coords(ka=("omega", np.asarray(ka, float))).swap_dims(omega="ka").reset_coords("omega")
+            ds = ds.assign_coords(ka=("omega", np.asarray(x, float))).swap_dims(omega="ka").reset_coords("omega")
             ds = ds.set_coords("omega").drop_vars("wavenumber")
+        return ds
+
+    parts, records = [], {}
+    for d in progress(water_depths, f"{getattr(study, '__name__', 'study')} over depth", unit="depths"):
+        if refine is None:
+            parts.append(one(d, omega if ka is None else ka))
+            continue
+        ds = resolve_peaks(lambda x, d=d: one(d, x), omega if ka is None else ka,
+                           dim="omega" if ka is None else "ka", **refine)
+        records[f"{float(d):g}"] = json.loads(ds.attrs.pop("grid_refinement"))
         parts.append(ds)
     out = xr.concat(parts, dim="water_depth", coords="different", compat="equals", join="outer",
                     combine_attrs="drop_conflicts")
@@ -601,7 +618,10 @@ def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["
     out["water_depth"].attrs = {"long_name": "Water depth", "units": "m"}
     out["depth_over_half_beam"].attrs = {"long_name": "Water depth / half-beam d/a", "units": "1"}
     parameters, method = combined_provenance({f"water_depth={float(d):g}": p for d, p in zip(water_depths, parts)})
-    return finalize_dataset(out, method=method, parameters=parameters)
+    out = finalize_dataset(out, method=method, parameters=parameters)
+    if records:
+        out.attrs["grid_refinement"] = json.dumps({"groups": records}, sort_keys=True)
+    return out
 
 
 # --------------------------------------------------------------------------
