@@ -577,7 +577,7 @@ def resolve_groups(solve, omega, groups, *, dim="omega", **kwargs):
         records[str(group)] = json.loads(ds.attrs.pop("grid_refinement"))
         parts.append(ds)
     merged = xr.merge(parts, join="outer", compat="no_conflicts", combine_attrs="override")
-    merged.attrs["grid_refinement"] = json.dumps({"groups": records}, sort_keys=True)
+    merged.attrs["grid_refinement"] = json.dumps({"groups": records})
     return merged.sortby(dim)
 
 

@@ -64,7 +64,7 @@ __all__ = [
     "load_coefficients",
     "drift_coefficients",
     "design_chart_case",
-    "depth_series",
+    "depth_series", "drift_figure_curves",
     "design_chart_panels", "CHART_FORCES", "CHART_PARTS",
     "peak",
 ]
@@ -578,6 +578,34 @@ def barge_drift(barge, omega, wave_direction, *, water_depth, panel_size, drift_
         "rho": rho, "g": g, "roll_damping_fraction": roll_damping_fraction})
 
 
+def drift_figure_curves(motion_headings_deg=(0.0, 90.0), drift_headings_deg=(45.0, 90.0)):
+    """``curves(ds)`` for :func:`seaload.grids.resolve_peaks` on a :func:`barge_drift` dataset: the curves of
+    D-F7 (|RAO| of surge, heave, pitch in head seas; heave, roll in beam seas) and D-F8 (the horizontal drift
+    forces and yaw moment of every route, at the drift headings)."""
+    def curves(ds):
+        xi = abs(ds.RAO)
+        beta = ds.wave_direction.values
+
+        def at(alpha):
+            i = int(np.argmin(abs(beta - np.radians(alpha))))
+            return i if abs(beta[i] - np.radians(alpha)) < 1e-9 else None
+
+        out = []
+        for alpha in motion_headings_deg:
+            i = at(alpha)
+            dofs = ("Surge", "Heave", "Pitch") if abs(alpha) < 1e-9 else ("Sway", "Heave", "Roll")
+            if i is not None:
+                out.append(xi.isel(wave_direction=i).sel(radiating_dof=list(dofs)).rename(f"RAO_{alpha:g}"))
+        for alpha in drift_headings_deg:
+            i = at(alpha)
+            if i is not None:
+                dofs = ["Sway"] if abs(alpha - 90.0) < 1e-9 else list(ds.drift_force.drift_dof.values)
+                out.append(abs(ds.drift_force.isel(wave_direction=i).sel(drift_dof=dofs)).rename(f"drift_{alpha:g}"))
+        return out
+
+    return curves
+
+
 def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["g"], refine=None, **kwargs):
     """Run ``study`` (:func:`barge_responses` or :func:`barge_drift`) for several water depths, stacked on ``water_depth``.
 
@@ -620,7 +648,7 @@ def depth_series(study, barge, water_depths, *, ka=None, omega=None, g=PAPER_D["
     parameters, method = combined_provenance({f"water_depth={float(d):g}": p for d, p in zip(water_depths, parts)})
     out = finalize_dataset(out, method=method, parameters=parameters)
     if records:
-        out.attrs["grid_refinement"] = json.dumps({"groups": records}, sort_keys=True)
+        out.attrs["grid_refinement"] = json.dumps({"groups": records})
     return out
 
 
