@@ -619,9 +619,10 @@ def panel_figure(panels, *, ncols=3, xlabel="λ / L (L = 80.6 m)", xscale="log",
         Each DataArray is real, on ``omega`` (abscissa ``wavelength_over_L``) or ``t1`` (abscissa T1),
         optionally with a ``method``, ``split`` or ``distribution`` dimension drawn with :data:`CURVE_STYLES`.
     ylim_from : sequence
-        Curves that set the y range (0 to 1.6 x their maximum; all curves if none is present): the
-        improved strip theory and Morison, so that the narrow spikes of paper B's integrand split
-        (standing-wave and irregular frequencies) and single 3D outliers are clipped, not scaled to.
+        Curves that set the y range (0 to 1.6 x their maximum without spikes narrower than 0.5 % of the
+        axis, :func:`seaload.plotting.robust_top`; all curves if none is present): the improved strip theory
+        and Morison, so that the narrow spikes of paper B's integrand split (standing-wave and irregular
+        frequencies), the strip sections' 2D gap modes and single 3D outliers are clipped, not scaled to.
     """
     from ... import plotting
 
@@ -637,9 +638,12 @@ def panel_figure(panels, *, ncols=3, xlabel="λ / L (L = 80.6 m)", xscale="log",
         top = 0.0
         for value in (da[family].values if family else [None]):
             curve = np.asarray((da.sel({family: value}) if family else da).transpose(along).values)
-            ax.plot(x, curve, **_style(value))
-            if (value in ylim_from or str(value) in ylim_from) and np.any(np.isfinite(curve)):
-                top = max(top, float(np.nanmax(curve)))
+            plotting.plot_finite(ax, x, curve, **_style(value))
+            if (value in ylim_from or str(value) in ylim_from) and np.sum(np.isfinite(curve)) >= 2:
+                # without the narrow spikes (2D gap modes of the strip sections, < 0.5 % of the axis) that a
+                # peak-resolved grid samples to their full height (plotting.robust_top)
+                top = max(top, plotting.robust_top(x, curve, log_x=along == "omega" and xscale == "log",
+                                                   fraction=0.995))
         if top > 0:
             ax.set_ylim(0.0, 1.6 * top)
         if along == "omega":
