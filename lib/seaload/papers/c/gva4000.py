@@ -412,7 +412,7 @@ def long_term_figure(lt, *, loads=("Fy", "Fz", "Mx", "Mz")):
     return fig, axes
 
 
-def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.inf):
+def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.inf, resolve=False):
     """Per-pontoon diffraction force of the GVA 4000 twin section in beam seas by each split (C eqs. 13-20).
 
     Parameters
@@ -424,6 +424,9 @@ def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.i
         2D panels per pontoon.
     water_depth : float
         m.
+    resolve : bool, default False
+        Refine the lambda / L grid from ``lambda_over_L`` until every peak of every curve is resolved
+        (:func:`seaload.grids.resolve_peaks`, :data:`PAPER_C_REFINEMENT`; 2D solves are cheap).
 
     Returns
     -------
@@ -435,6 +438,13 @@ def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.i
         hull); ``split_coefficient`` on (distribution, omega, hull) = |sway force| / (rho g B a) per unit
         length for each split and ``"direct"``.
     """
+    if resolve:
+        r0 = np.sort(np.asarray(lambda_over_L, float))
+        ds = resolve_peaks(lambda r: section_split_study(draught, r, n_panels=n_panels, water_depth=water_depth)
+                           .swap_dims({"omega": "wavelength_over_L"}), r0, dim="wavelength_over_L",
+                           max_points=PAPER_C_REFINEMENT["max_points_factor"] * r0.size,
+                           max_rounds=PAPER_C_REFINEMENT["max_rounds"], min_spacing=PAPER_C_REFINEMENT["min_spacing"])
+        return ds.swap_dims({"wavelength_over_L": "omega"}).sortby("omega")
     s = build_structure(f"gva4000_{draught}")
     section = s.section(n_panels=n_panels)
     omega = omega_for_wavelength_ratio(lambda_over_L, s.reference_length, water_depth, s.g)
