@@ -262,19 +262,25 @@ _FINE_N = 16
 
 
 @nb.njit(cache=True)
-def _taylor_table(x0, h, n, nterms):
+def _taylor_table(x0, h, n, nterms, of_h=False):
+    """Taylor coefficients of F(w) (or, ``of_h``, of H(w) = F(w) + ln w + gamma) about the centres of an n x n
+    grid of cells of size h from (x0, 0): F' = F - 1/w gives the recursion of F's coefficients, and H' = F makes
+    H's m-th coefficient F's (m-1)-th over m."""
     tab = np.empty((n, n, nterms), np.complex128)
     for ix in range(n):
         for iy in range(n):
             w0 = complex(x0 + (ix + 0.5) * h, (iy + 0.5) * h)
-            F, _ = _wave_FH(w0)
+            F, H = _wave_FH(w0)
             c = F
-            tab[ix, iy, 0] = c
+            tab[ix, iy, 0] = H if of_h else F
             p = 1.0 + 0.0j
             for m in range(1, nterms):
+                if of_h:
+                    tab[ix, iy, m] = c / m
                 p = p * (-1.0 / w0)
                 c = c / m + p / m
-                tab[ix, iy, m] = c
+                if not of_h:
+                    tab[ix, iy, m] = c
     return tab
 
 
@@ -1108,29 +1114,11 @@ def deep_regular_panel_integrals(points, a, b, nu, tol=1e-9):
 
 
 
-@nb.njit(cache=True)
-def _taylor_table_H(x0, h, n, nterms):
-    """Taylor tables of H(w) = F(w) + ln w + gamma about the cell centres (same cells as :func:`_taylor_table`)."""
-    tab = np.empty((n, n, nterms), np.complex128)
-    for ix in range(n):
-        for iy in range(n):
-            w0 = complex(x0 + (ix + 0.5) * h, (iy + 0.5) * h)
-            F, H = _wave_FH(w0)
-            tab[ix, iy, 0] = H
-            c = F
-            p = 1.0 + 0.0j
-            for m in range(1, nterms):
-                tab[ix, iy, m] = c / m  # h_m = c_{m-1}/m since H' = F
-                p = p * (-1.0 / w0)
-                c = c / m + p / m
-    return tab
-
-
 # Cells of half the size of F's (0.25 on [-24, 0] x [0, 24], 0.0625 on [-2, 0] x [0, 2]): within a cell
 # |w - w0| <= 0.097 |w0|, so 14 terms reach ~1e-14 (measured 1.3e-14 relative against exp1, tests/test_sections_speed.py).
 _H_TAY_N = 14
-_TABH_COARSE = _taylor_table_H(-24.0, 0.25, 96, _H_TAY_N)
-_TABH_FINE = _taylor_table_H(-2.0, 0.0625, 32, _H_TAY_N)
+_TABH_COARSE = _taylor_table(-24.0, 0.25, 96, _H_TAY_N, True)
+_TABH_FINE = _taylor_table(-2.0, 0.0625, 32, _H_TAY_N, True)
 
 
 def _small_w_coefficients(n=15):

@@ -142,21 +142,32 @@ def paper_c_coefficients(ds, structure):
 PAPER_C_REFINEMENT = {"max_points_factor": 6, "max_rounds": 16, "min_spacing": 1e-10}
 
 
+def _figure_curve(study, var, sel, beta):
+    """The curves of one panel of :data:`FIGURES` (heading nearest ``beta``; the motions of one strip split)."""
+    da = study[var].sel(sel).isel(wave_direction=int(np.argmin(abs(study.beta.values - beta))))
+    if var == "motion":
+        da = da.sel({"method": [m for m in da.method.values if m in ("strip_exact", "morison", "3d")]})
+    return da
+
+
 def figure_curves(draught):
-    """``curves(ds)`` for :func:`seaload.grids.resolve_peaks`: the curves of :data:`FIGURES` of ``draught``."""
+    """``curves(ds)`` for :func:`seaload.grids.resolve_peaks`: the curves of :data:`FIGURES` of ``draught``
+    (those whose heading the study has)."""
     def curves(ds):
-        out = []
-        for fig, _, var, sel, beta, _ in FIGURES[draught]:
-            i = int(np.argmin(abs(ds.beta.values - beta)))
-            if abs(ds.beta.values[i] - beta) > 1e-9:
-                continue
-            da = ds[var].sel(sel).isel(wave_direction=i)
-            if var == "motion":
-                da = da.sel({"method": [m for m in da.method.values if m in ("strip_exact", "morison", "3d")]})
-            out.append(da.rename(fig.replace("-", "_")))
-        return out
+        return [_figure_curve(ds, var, sel, beta).rename(fig.replace("-", "_"))
+                for fig, _, var, sel, beta, _ in FIGURES[draught] if np.any(abs(ds.beta.values - beta) < 1e-9)]
 
     return curves
+
+
+def _resolved_on_wavelength(solve, lambda_over_L, curves=None):
+    """:func:`seaload.grids.resolve_peaks` of ``solve(lambda_over_L) -> dataset on omega`` on the lambda / L grid
+    (:data:`PAPER_C_REFINEMENT`), back on ascending omega."""
+    r0 = np.sort(np.asarray(lambda_over_L, float))
+    ds = resolve_peaks(lambda r: solve(r).swap_dims({"omega": "wavelength_over_L"}), r0, dim="wavelength_over_L",
+                       curves=curves, max_points=PAPER_C_REFINEMENT["max_points_factor"] * r0.size,
+                       max_rounds=PAPER_C_REFINEMENT["max_rounds"], min_spacing=PAPER_C_REFINEMENT["min_spacing"])
+    return ds.swap_dims({"wavelength_over_L": "omega"}).sortby("omega")
 
 
 def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "morison"),
@@ -190,15 +201,8 @@ def gva4000_study(draught, lambda_over_L, headings_deg, *, methods=("strip", "mo
     if resolve:
         kw = dict(methods=methods, diffraction=diffraction, wave_height=wave_height, panel_size=panel_size,
                   n_stations=n_stations, water_depth=water_depth)
-
-        def solve(r):
-            return gva4000_study(draught, r, headings_deg, **kw).swap_dims({"omega": "wavelength_over_L"})
-
-        r0 = np.sort(np.asarray(lambda_over_L, float))
-        ds = resolve_peaks(solve, r0, dim="wavelength_over_L", curves=figure_curves(draught),
-                           max_points=PAPER_C_REFINEMENT["max_points_factor"] * r0.size,
-                           max_rounds=PAPER_C_REFINEMENT["max_rounds"], min_spacing=PAPER_C_REFINEMENT["min_spacing"])
-        return ds.swap_dims({"wavelength_over_L": "omega"}).sortby("omega")
+        return _resolved_on_wavelength(lambda r: gva4000_study(draught, r, headings_deg, **kw), lambda_over_L,
+                                       figure_curves(draught))
     s = build_structure(f"gva4000_{draught}")
     omega = omega_for_wavelength_ratio(lambda_over_L, s.reference_length, water_depth, s.g)
     headings = np.asarray(headings_deg, float)
@@ -439,12 +443,8 @@ def section_split_study(draught, lambda_over_L, *, n_panels=40, water_depth=np.i
         length for each split and ``"direct"``.
     """
     if resolve:
-        r0 = np.sort(np.asarray(lambda_over_L, float))
-        ds = resolve_peaks(lambda r: section_split_study(draught, r, n_panels=n_panels, water_depth=water_depth)
-                           .swap_dims({"omega": "wavelength_over_L"}), r0, dim="wavelength_over_L",
-                           max_points=PAPER_C_REFINEMENT["max_points_factor"] * r0.size,
-                           max_rounds=PAPER_C_REFINEMENT["max_rounds"], min_spacing=PAPER_C_REFINEMENT["min_spacing"])
-        return ds.swap_dims({"wavelength_over_L": "omega"}).sortby("omega")
+        return _resolved_on_wavelength(lambda r: section_split_study(draught, r, n_panels=n_panels,
+                                                                     water_depth=water_depth), lambda_over_L)
     s = build_structure(f"gva4000_{draught}")
     section = s.section(n_panels=n_panels)
     omega = omega_for_wavelength_ratio(lambda_over_L, s.reference_length, water_depth, s.g)
@@ -597,10 +597,7 @@ def study_panels(study, draught):
     """
     panels = []
     for fig, title, var, sel, beta, ylabel in FIGURES[draught]:
-        da = study[var].sel(sel).isel(wave_direction=int(np.argmin(abs(study.beta.values - beta))))
-        if var == "motion":
-            da = da.sel({"method": [m for m in da.method.values if m in ("strip_exact", "morison", "3d")]})
-        panels.append((f"{fig}: {title}", da, ylabel))
+        panels.append((f"{fig}: {title}", _figure_curve(study, var, sel, beta), ylabel))
     return panels
 
 
